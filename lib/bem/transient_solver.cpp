@@ -23,6 +23,10 @@ Eigen::VectorXd TransientSolver::impulsive_potential(const Eigen::VectorXd& norm
   return rankine_.potential * rankine_.solve(normal_velocity, Eigen::MatrixXd());
 }
 
+Eigen::VectorXd TransientSolver::impulsive_gradient_x(const Eigen::VectorXd& normal_velocity) const {
+  return rankine_.gradient_x * rankine_.solve(normal_velocity, Eigen::MatrixXd());
+}
+
 StepPotential TransientSolver::step(const Eigen::VectorXd& normal_velocity) {
   const Index n = panels_.size();
   const Index ns = panels_.source_count();

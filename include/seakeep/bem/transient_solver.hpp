@@ -43,6 +43,10 @@ class TransientSolver {
 
   /// The impulsive response P A⁻¹ v (e.g. for ∂/∂t of the impulsive part from dv/dt).
   [[nodiscard]] Eigen::VectorXd impulsive_potential(const Eigen::VectorXd& normal_velocity) const;
+  /// ∂/∂x of the impulsive response on the body panels (fluid side), D_x A⁻¹ v: the φ∞ part of
+  /// StepPotential::gradient_x, for the −U ∂φ/∂x pressure at stage times inside a step. Works at
+  /// any speed (the Rankine part does not depend on U).
+  [[nodiscard]] Eigen::VectorXd impulsive_gradient_x(const Eigen::VectorXd& normal_velocity) const;
 
   [[nodiscard]] const BemPanels& panels() const noexcept { return panels_; }
   [[nodiscard]] int steps_taken() const noexcept { return static_cast<int>(sigma_.size()); }
