@@ -1,8 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <seakeep/bem/convolution_history.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+
+#ifdef _OPENMP
+#include <omp.h>
+#else
+namespace {
+int omp_get_num_threads() { return 1; }
+int omp_get_thread_num() { return 0; }
+}  // namespace
+#endif
 
 #include <seakeep/core/error.hpp>
 #include <seakeep/geometry/clip.hpp>
@@ -65,7 +75,10 @@ ConvolutionHistory::ConvolutionHistory(const BemPanels& panels, const HistoryOpt
   const auto n = static_cast<std::size_t>(panels.size());
   const auto ns = static_cast<std::size_t>(panels.source_count());
   const bool moving = options.speed != 0.0;
-  bytes_required_ = (n * ns * (moving ? 2 : 1) + ns * ns) * sizeof(double) * static_cast<std::size_t>(options.steps);
+  SEAKEEP_VERIFY(options.block_size >= 1, "memory-sum block size {} steps: must be at least 1", options.block_size);
+  const bool single = options.storage == CoefficientStorage::single_precision;
+  const std::size_t held = options.cache ? static_cast<std::size_t>(options.steps) : 1;
+  bytes_required_ = (n * ns * (moving ? 2 : 1) + ns * ns) * (single ? sizeof(float) : sizeof(double)) * held;
   if (bytes_required_ > options.memory_budget_bytes) {
     throw ParameterError(fmt::format(
         "convolution history: {} panels ({} on the lid) × {} steps need {:.1f} MiB of memory coefficients, "
@@ -73,10 +86,15 @@ ConvolutionHistory::ConvolutionHistory(const BemPanels& panels, const HistoryOpt
         "the budget", ns, ns - n, options.steps, static_cast<double>(bytes_required_) / 1048576.0,
         static_cast<double>(options.memory_budget_bytes) / 1048576.0));
   }
-  normal_.resize(static_cast<std::size_t>(options.steps) + 1);
-  potential_.resize(static_cast<std::size_t>(options.steps) + 1);
+  const std::size_t slots = options.cache ? static_cast<std::size_t>(options.steps) + 1 : 1;
+  for (int k = 0; k < (moving ? 3 : 2); ++k) {
+    if (single) {
+      single_[static_cast<std::size_t>(k)].resize(slots);
+    } else {
+      double_[static_cast<std::size_t>(k)].resize(slots);
+    }
+  }
   ready_.assign(static_cast<std::size_t>(options.steps) + 1, 0);
-  if (moving) gradient_x_.resize(static_cast<std::size_t>(options.steps) + 1);
   if (moving && options.waterline_integral && !panels.mesh.waterline.empty()) {
     // Waterline line integral of eq. (12). Derivation (earth frame, Neumann–Kelvin linearisation:
     // the mean wetted surface S_B(τ) and its waterline Γ(τ) translate at U e_x; King, Beck & Magee
@@ -133,34 +151,59 @@ void ConvolutionHistory::use_kernel_table(const green::TransientKernelTable* tab
   options_.kernel_table = table;
 }
 
-const Eigen::MatrixXd& ConvolutionHistory::normal(int lag) {
+const Eigen::MatrixXd& ConvolutionHistory::widened(MemoryKind kind, int lag) {
+  const auto k = static_cast<std::size_t>(kind);
+  if (options_.storage == CoefficientStorage::double_precision) return coefficients(kind, lag);
   compute(lag);
-  return normal_[static_cast<std::size_t>(lag)];
+  // Single storage: a double copy, remade when another lag is asked for (or the only slot changed).
+  if (widened_lag_[k] != lag || !options_.cache) {
+    widened_[k] = single_[k][slot(lag)].cast<double>();
+    widened_lag_[k] = lag;
+  }
+  return widened_[k];
 }
 
-const Eigen::MatrixXd& ConvolutionHistory::potential(int lag) {
-  compute(lag);
-  return potential_[static_cast<std::size_t>(lag)];
-}
+const Eigen::MatrixXd& ConvolutionHistory::normal(int lag) { return widened(MemoryKind::normal, lag); }
+
+const Eigen::MatrixXd& ConvolutionHistory::potential(int lag) { return widened(MemoryKind::potential, lag); }
 
 const Eigen::MatrixXd& ConvolutionHistory::gradient_x(int lag) {
   SEAKEEP_VERIFY(options_.speed != 0.0, "convolution history: ∂φ/∂x coefficients are kept only with forward speed");
+  return widened(MemoryKind::gradient_x, lag);
+}
+
+const Eigen::MatrixXd& ConvolutionHistory::coefficients(MemoryKind kind, int lag) {
+  SEAKEEP_VERIFY(options_.storage == CoefficientStorage::double_precision,
+                 "convolution history: double coefficients asked of single-precision storage");
+  SEAKEEP_VERIFY(kind != MemoryKind::gradient_x || options_.speed != 0.0,
+                 "convolution history: ∂φ/∂x coefficients are kept only with forward speed");
   compute(lag);
-  return gradient_x_[static_cast<std::size_t>(lag)];
+  return double_[static_cast<std::size_t>(kind)][slot(lag)];
+}
+
+const Eigen::MatrixXf& ConvolutionHistory::coefficients_single(MemoryKind kind, int lag) {
+  SEAKEEP_VERIFY(options_.storage == CoefficientStorage::single_precision,
+                 "convolution history: single coefficients asked of double-precision storage");
+  SEAKEEP_VERIFY(kind != MemoryKind::gradient_x || options_.speed != 0.0,
+                 "convolution history: ∂φ/∂x coefficients are kept only with forward speed");
+  compute(lag);
+  return single_[static_cast<std::size_t>(kind)][slot(lag)];
 }
 
 void ConvolutionHistory::compute(int lag) {
   SEAKEEP_VERIFY(lag >= 1 && lag <= options_.steps, "convolution history: lag {} outside 1..{}", lag, options_.steps);
   const auto l = static_cast<std::size_t>(lag);
-  if (ready_[l] != 0) return;
+  if (options_.cache ? ready_[l] != 0 : held_lag_ == lag) return;
   const Index n = panels_.size();
   const Index ns = panels_.source_count();
-  Eigen::MatrixXd& cn = normal_[l];
-  Eigen::MatrixXd& cp = potential_[l];
+  const bool single = options_.storage == CoefficientStorage::single_precision;
+  // Double storage computes in place; single storage through the double working matrices.
+  Eigen::MatrixXd& cn = single ? work_[0] : double_[0][slot(lag)];
+  Eigen::MatrixXd& cp = single ? work_[1] : double_[1][slot(lag)];
   cn.resize(n, ns);
   cp.resize(ns, ns);
   const bool moving = options_.speed != 0.0;
-  Eigen::MatrixXd* cx = moving ? &gradient_x_[l] : nullptr;
+  Eigen::MatrixXd* cx = moving ? (single ? &work_[2] : &double_[2][slot(lag)]) : nullptr;
   if (moving) cx->resize(n, ns);
   const double t = lag * options_.dt;
   // The source moved U t less than the field point since it was shed: x_p − x_q gains U t.
@@ -236,7 +279,146 @@ void ConvolutionHistory::compute(int lag) {
     }
   }
   evaluations_ += static_cast<std::size_t>(ns) * static_cast<std::size_t>(ns + segments) + extra;
-  ready_[l] = 1;
+  if (single) {
+    for (int k = 0; k < (moving ? 3 : 2); ++k) {
+      single_[static_cast<std::size_t>(k)][slot(lag)] = work_[static_cast<std::size_t>(k)].cast<float>();
+    }
+  }
+  if (options_.cache) {
+    ready_[l] = 1;
+  } else {
+    held_lag_ = lag;
+  }
+}
+
+MemoryConvolution::MemoryConvolution(ConvolutionHistory& history, Index columns)
+    : history_(history), columns_(columns), block_(history.options().block_size) {
+  SEAKEEP_VERIFY(columns >= 1, "memory convolution: {} right-hand sides: must be at least 1", columns);
+  kinds_ = {MemoryKind::normal, MemoryKind::potential};
+  if (history.moving()) kinds_.push_back(MemoryKind::gradient_x);
+  const Index ns = history.sources();
+  const Index total = (static_cast<Index>(history.options().steps) + 1) * columns;
+  weighted_ = Eigen::MatrixXd::Zero(ns, total);
+  if (history.options().storage == CoefficientStorage::single_precision) {
+    weighted_single_ = Eigen::MatrixXf::Zero(ns, total);
+  }
+  for (MemoryKind k : kinds_) {
+    partial_[static_cast<std::size_t>(k)] = Eigen::MatrixXd::Zero(history.rows(k), block_ * columns);
+  }
+  sums_.normal = Eigen::MatrixXd::Zero(history.rows(MemoryKind::normal), columns);
+  sums_.potential = Eigen::MatrixXd::Zero(history.rows(MemoryKind::potential), columns);
+  if (history.moving()) sums_.gradient_x = Eigen::MatrixXd::Zero(history.rows(MemoryKind::gradient_x), columns);
+}
+
+void MemoryConvolution::push(const Eigen::Ref<const Eigen::MatrixXd>& sigma, double weight) {
+  SEAKEEP_VERIFY(pushed_ <= history_.options().steps, "memory convolution: step {} beyond the history length {}",
+                 pushed_, history_.options().steps);
+  SEAKEEP_VERIFY(sigma.rows() == history_.sources() && sigma.cols() == columns_,
+                 "memory convolution: source strengths {} × {}, expected {} × {}", sigma.rows(), sigma.cols(),
+                 history_.sources(), columns_);
+  const Index c0 = static_cast<Index>(pushed_) * columns_;
+  weighted_.middleCols(c0, columns_) = weight * sigma;
+  if (weighted_single_.size() > 0) weighted_single_.middleCols(c0, columns_) = weighted_.middleCols(c0, columns_).cast<float>();
+  ++pushed_;
+}
+
+void MemoryConvolution::add_product(MemoryKind kind, int lag, Index source_col, Index cols,
+                                    Eigen::Ref<Eigen::MatrixXd> out) {
+  if (weighted_single_.size() > 0) {
+    // Float products (twice the SIMD width), accumulated in double across lags.
+    const Eigen::MatrixXf& c = history_.coefficients_single(kind, lag);
+    if (cols == 1) {
+      out.col(0) += (c * weighted_single_.col(source_col)).cast<double>();
+    } else {
+      out += (c * weighted_single_.middleCols(source_col, cols)).cast<double>();
+    }
+  } else {
+    out.noalias() += history_.coefficients(kind, lag) * weighted_.middleCols(source_col, cols);
+  }
+}
+
+void MemoryConvolution::far_part(int block_start) {
+  const int steps = history_.options().steps;
+  const int m0 = block_start;
+  const int bend = std::min(block_, steps - m0 + 1);  // steps of this block that exist
+  const Index width = static_cast<Index>(bend) * columns_;
+  for (MemoryKind k : kinds_) partial_[static_cast<std::size_t>(k)].leftCols(width).setZero();
+  const int max_lag = std::min(steps, m0 + bend - 1);
+  // Lag L reaches the block's steps b ∈ [max(0, L − M0), min(bend, L)) with sources already known
+  // (m = M0 + b − L < M0): one product of C^L with that many consecutive weighted strengths.
+  const auto range = [&](int lag, int& lo, int& hi) {
+    lo = std::max(0, lag - m0);
+    hi = std::min(bend, lag);
+  };
+  if (m0 == 0) return;  // no source is known before the first block
+  const bool single = history_.options().storage == CoefficientStorage::single_precision;
+  if (!history_.options().cache) {
+    // Re-compute: each lag once for the block (its kernel evaluations are parallel), every kind.
+    for (int lag = 1; lag <= max_lag; ++lag) {
+      int lo = 0, hi = 0;
+      range(lag, lo, hi);
+      if (lo >= hi) continue;
+      for (MemoryKind k : kinds_) {
+        add_product(k, lag, static_cast<Index>(m0 + lo - lag) * columns_, static_cast<Index>(hi - lo) * columns_,
+                    partial_[static_cast<std::size_t>(k)].middleCols(static_cast<Index>(lo) * columns_,
+                                                                     static_cast<Index>(hi - lo) * columns_));
+      }
+    }
+    return;
+  }
+  // Cached: compute any missing lag first (serially; compute() is parallel inside), then split
+  // the lags over the threads, each with its own partial sums (Eigen's products run
+  // single-threaded inside the parallel region), added in thread order (reproducible).
+  for (int lag = 1; lag <= max_lag; ++lag) {
+    if (single) {
+      (void)history_.coefficients_single(MemoryKind::normal, lag);
+    } else {
+      (void)history_.coefficients(MemoryKind::normal, lag);
+    }
+  }
+  std::vector<std::array<Eigen::MatrixXd, 3>> local;
+#pragma omp parallel
+  {
+#pragma omp single
+    local.resize(static_cast<std::size_t>(omp_get_num_threads()));
+    std::array<Eigen::MatrixXd, 3>& mine = local[static_cast<std::size_t>(omp_get_thread_num())];
+    for (MemoryKind k : kinds_) mine[static_cast<std::size_t>(k)] = Eigen::MatrixXd::Zero(history_.rows(k), width);
+#pragma omp for schedule(static)
+    for (int lag = 1; lag <= max_lag; ++lag) {
+      int lo = 0, hi = 0;
+      range(lag, lo, hi);
+      if (lo >= hi) continue;
+      for (MemoryKind k : kinds_) {
+        add_product(k, lag, static_cast<Index>(m0 + lo - lag) * columns_, static_cast<Index>(hi - lo) * columns_,
+                    mine[static_cast<std::size_t>(k)].middleCols(static_cast<Index>(lo) * columns_,
+                                                                 static_cast<Index>(hi - lo) * columns_));
+      }
+    }
+  }
+  for (const auto& mine : local) {
+    for (MemoryKind k : kinds_) partial_[static_cast<std::size_t>(k)].leftCols(width) += mine[static_cast<std::size_t>(k)];
+  }
+}
+
+const MemorySums& MemoryConvolution::sums() {
+  const int m = pushed_;
+  if (sums_step_ == m) return sums_;
+  SEAKEEP_VERIFY(m <= history_.options().steps, "memory convolution: step {} beyond the history length {}", m,
+                 history_.options().steps);
+  const int b = m % block_;
+  const int m0 = m - b;
+  if (far_done_ != m0) {
+    far_part(m0);
+    far_done_ = m0;
+  }
+  for (MemoryKind k : kinds_) {
+    Eigen::MatrixXd& out = k == MemoryKind::normal ? sums_.normal : k == MemoryKind::potential ? sums_.potential : sums_.gradient_x;
+    out = partial_[static_cast<std::size_t>(k)].middleCols(static_cast<Index>(b) * columns_, columns_);
+    // Lags shorter than the step's place in the block: sources inside the block, per step.
+    for (int lag = 1; lag <= b; ++lag) add_product(k, lag, static_cast<Index>(m - lag) * columns_, columns_, out);
+  }
+  sums_step_ = m;
+  return sums_;
 }
 
 }  // namespace seakeep::bem

@@ -14,7 +14,8 @@ BemPanels TransientSolver::with_lid(const geometry::PanelMesh& wetted, const Lid
 TransientSolver::TransientSolver(const geometry::PanelMesh& wetted, const HistoryOptions& options)
     : panels_(with_lid(wetted, options.lid)),
       rankine_(),
-      history_(panels_, options) {
+      history_(panels_, options),
+      memory_(history_, 1) {
   // The history constructor has checked Δt and the memory budget before this O(N²) assembly.
   rankine_ = assemble_rankine(panels_);
 }
@@ -35,17 +36,26 @@ StepPotential TransientSolver::step(const Eigen::VectorXd& normal_velocity) {
   const int M = steps_taken();
   SEAKEEP_VERIFY(M <= history_.options().steps, "transient solver: step {} beyond the history length {}", M,
                  history_.options().steps);
-  Eigen::VectorXd memory_n = Eigen::VectorXd::Zero(n);
-  Eigen::VectorXd memory_phi = Eigen::VectorXd::Zero(ns);  // body, then lid
   const bool moving = history_.options().speed != 0.0;
-  Eigen::VectorXd memory_x = Eigen::VectorXd::Zero(moving ? n : 0);
   const double dt = history_.options().dt;
-  for (int m = 0; m < M; ++m) {
-    const double w = (m == 0 ? 0.5 : 1.0) * dt;
-    const Eigen::VectorXd& s = sigma_[static_cast<std::size_t>(m)];
-    memory_n.noalias() += w * (history_.normal(M - m) * s);
-    memory_phi.noalias() += w * (history_.potential(M - m) * s);
-    if (moving) memory_x.noalias() += w * (history_.gradient_x(M - m) * s);
+  Eigen::VectorXd memory_n, memory_phi, memory_x;  // memory_phi: body, then lid
+  if (history_.options().block_size > 1) {
+    const MemorySums& sums = memory_.sums();
+    memory_n = sums.normal.col(0);
+    memory_phi = sums.potential.col(0);
+    if (moving) memory_x = sums.gradient_x.col(0);
+  } else {
+    // The plain sum: one matrix–vector product per lag (the reference for the blocked one).
+    memory_n = Eigen::VectorXd::Zero(n);
+    memory_phi = Eigen::VectorXd::Zero(ns);
+    memory_x = Eigen::VectorXd::Zero(moving ? n : 0);
+    for (int m = 0; m < M; ++m) {
+      const double w = (m == 0 ? 0.5 : 1.0) * dt;
+      const Eigen::VectorXd& s = sigma_[static_cast<std::size_t>(m)];
+      memory_n.noalias() += w * (history_.normal(M - m) * s);
+      memory_phi.noalias() += w * (history_.potential(M - m) * s);
+      if (moving) memory_x.noalias() += w * (history_.gradient_x(M - m) * s);
+    }
   }
   StepPotential out;
   const Eigen::VectorXd sigma_v = rankine_.solve(normal_velocity, Eigen::MatrixXd());
@@ -57,7 +67,12 @@ StepPotential TransientSolver::step(const Eigen::VectorXd& normal_velocity) {
   out.impulsive = rankine_.potential * sigma_v;
   out.memory = rankine_.potential * sigma_m + memory_phi.head(n);
   if (moving) out.gradient_x = rankine_.gradient_x * sigma + memory_x;
-  sigma_.push_back(sigma);
+  if (history_.options().block_size > 1) {
+    memory_.push(sigma, (M == 0 ? 0.5 : 1.0) * dt);
+  } else {
+    sigma_.push_back(sigma);
+  }
+  ++steps_;
   return out;
 }
 

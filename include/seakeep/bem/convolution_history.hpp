@@ -4,6 +4,7 @@
 /// Sen (2007) eqs. (12), (14), (17)–(18): for a fixed mesh at zero speed the memory influence
 /// coefficients depend only on the lag L = M − m, so each lag's matrices are computed once and
 /// kept ("store, then re-compute" in the paper).
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -14,6 +15,17 @@
 #include <seakeep/green/transient_table.hpp>
 
 namespace seakeep::bem {
+
+/// Storage precision of the cached memory coefficients.
+enum class CoefficientStorage {
+  double_precision,  ///< 8 bytes a coefficient (default)
+  single_precision,  ///< 4 bytes: half the memory, twice the arithmetic rate of the memory sum;
+                     ///< the memory sums then carry a relative error ≲ 1e-6 (measured in
+                     ///< tests/bem/test_blocked_memory.cpp; benchmarks/README.md)
+};
+
+/// The three coefficient matrices a lag carries.
+enum class MemoryKind { normal, potential, gradient_x };
 
 /// Time discretisation and the memory budget of the history.
 struct HistoryOptions {
@@ -40,6 +52,17 @@ struct HistoryOptions {
   /// Include the waterline line integral of eq. (12) (only matters when speed ≠ 0; it needs
   /// PanelMesh::waterline, and is skipped for a mesh without waterline segments).
   bool waterline_integral = true;
+  /// Precision of the cached coefficients (double by default; see CoefficientStorage).
+  CoefficientStorage storage = CoefficientStorage::double_precision;
+  /// true (default): keep every lag once computed ("store"); false: keep only the lag computed
+  /// last and recompute any other on use ("re-compute": the memory of one lag, each use costs
+  /// sources² kernel evaluations).
+  bool cache = true;
+  /// Steps per block of the memory sum (MemoryConvolution, TransientSolver): every lag's
+  /// coefficients are read once per block and multiplied against block_size steps' source
+  /// strengths at once (a matrix–matrix product), the lags shorter than the block per step.
+  /// 1: the plain sum, one matrix–vector product per lag per step (memory-bandwidth bound).
+  int block_size = 32;
 };
 
 /// Whether building a TransientKernelTable (≈ 0.5 s) pays off for n panels × steps lags: true
@@ -70,15 +93,30 @@ class ConvolutionHistory {
  public:
   ConvolutionHistory(const BemPanels& panels, const HistoryOptions& options);
 
-  /// C_n for lag L (1 ≤ L ≤ steps), computed on first use (N × sources).
+  /// C_n for lag L (1 ≤ L ≤ steps), computed on first use (N × sources). With single-precision
+  /// storage, or without the cache, the reference is to a working copy, valid until the next call
+  /// of the same accessor.
   const Eigen::MatrixXd& normal(int lag);
-  /// C_φ for lag L, computed on first use (sources × sources).
+  /// C_φ for lag L, computed on first use (sources × sources); validity as for normal().
   const Eigen::MatrixXd& potential(int lag);
   /// C_x for lag L (N × sources), only with forward speed (throws seakeep::Error at U = 0).
   const Eigen::MatrixXd& gradient_x(int lag);
+  /// The stored matrix of one kind and lag, double-precision storage only (no copy). Without the
+  /// cache it is valid until another lag is asked for.
+  const Eigen::MatrixXd& coefficients(MemoryKind kind, int lag);
+  /// The stored matrix of one kind and lag, single-precision storage only (no copy).
+  const Eigen::MatrixXf& coefficients_single(MemoryKind kind, int lag);
+  /// Whether forward speed makes the history keep C_x.
+  [[nodiscard]] bool moving() const noexcept { return options_.speed != 0.0; }
+  /// Rows of a kind's matrices (N, or sources for the potential); the columns are sources.
+  [[nodiscard]] Index rows(MemoryKind kind) const noexcept {
+    return kind == MemoryKind::potential ? panels_.source_count() : panels_.size();
+  }
+  [[nodiscard]] Index sources() const noexcept { return panels_.source_count(); }
   /// Number of waterline segments the line integral uses (0 at zero speed or without a waterline).
   [[nodiscard]] Index waterline_segments() const noexcept { return static_cast<Index>(line_panel_.size()); }
-  /// Bytes the full history takes when every lag is cached.
+  /// Bytes the coefficients take when every lag the run needs is held (all of them with the cache,
+  /// one without), in the chosen precision.
   [[nodiscard]] std::size_t bytes_required() const noexcept { return bytes_required_; }
   [[nodiscard]] const HistoryOptions& options() const noexcept { return options_; }
   /// Switches to the tabulated kernel (owned by the caller) before any coefficient is computed;
@@ -89,13 +127,22 @@ class ConvolutionHistory {
 
  private:
   void compute(int lag);
+  /// Storage slot of a lag: the lag itself with the cache, else the single slot 0.
+  [[nodiscard]] std::size_t slot(int lag) const noexcept { return options_.cache ? static_cast<std::size_t>(lag) : 0; }
+  const Eigen::MatrixXd& widened(MemoryKind kind, int lag);
   const BemPanels& panels_;
   HistoryOptions options_;
   std::size_t bytes_required_ = 0;
   std::size_t evaluations_ = 0;
-  std::vector<Eigen::MatrixXd> normal_;
-  std::vector<Eigen::MatrixXd> potential_;
-  std::vector<Eigen::MatrixXd> gradient_x_;
+  /// Coefficients by kind (normal, potential, gradient_x) and slot, in the storage precision.
+  std::array<std::vector<Eigen::MatrixXd>, 3> double_;
+  std::array<std::vector<Eigen::MatrixXf>, 3> single_;
+  /// Double working copies: the target of compute() for single storage, and what the double
+  /// accessors return then.
+  std::array<Eigen::MatrixXd, 3> work_;
+  std::array<Eigen::MatrixXd, 3> widened_;
+  std::array<int, 3> widened_lag_{{0, 0, 0}};
+  int held_lag_ = 0;  ///< without the cache: the lag in slot 0 (0: none)
   /// Waterline segments of the line integral: midpoint, panel, weight U² N̄_x n_x L_s / (4π g).
   std::vector<Vec3> line_point_;
   std::vector<Index> line_panel_;
@@ -104,6 +151,51 @@ class ConvolutionHistory {
   /// Quadrature points and weights (area included) of each source panel, for near pairs.
   std::vector<std::vector<Eigen::Vector4d>> source_points_;
   std::vector<double> source_radius_;
+};
+
+/// The memory sums of a run, S_X^M = Σ_{m<M} w_m C_X^{M−m} σ^m for X = n, φ (and x at speed),
+/// for one or several right-hand sides (columns: e.g. six radiation modes), computed as blocked
+/// matrix–matrix work: with the block size B of HistoryOptions, at a step M0 that is a multiple of
+/// B the contributions of every lag L to the steps M0 … M0+B−1 whose sources are already known
+/// (m < M0) are formed as C^L [σ̃_{M0+b−L}]_b, one N × sources coefficient matrix against up to
+/// B·columns known strengths (σ̃ = w σ, kept contiguous, so the block is a slice), and kept as partial
+/// sums; the remaining lags L ≤ b of step M0+b, whose sources are in the current block, are added
+/// per step as matrix–vector products. Same sums as the plain loop to rounding (≤ 1e-12 relative,
+/// tests/bem/test_blocked_memory.cpp); a lag L ≥ B is read once per B steps instead of B times (the
+/// B − 1 shorter lags as in the plain sum). The history's storage precision is used as stored (single: float products, double sums).
+struct MemorySums {
+  Eigen::MatrixXd normal;      ///< N × columns: the memory part of ∂φ/∂n on the body
+  Eigen::MatrixXd potential;   ///< sources × columns: the memory part of φ (body, then lid)
+  Eigen::MatrixXd gradient_x;  ///< N × columns at forward speed (empty at U = 0)
+};
+
+class MemoryConvolution {
+ public:
+  /// Sums against `history` (kept by reference; it must outlive this) for `columns` right-hand sides.
+  MemoryConvolution(ConvolutionHistory& history, Index columns);
+
+  /// Number of source strengths pushed so far: the step M whose sums sums() gives.
+  [[nodiscard]] int size() const noexcept { return pushed_; }
+  /// The memory sums at step M = size() (zero at M = 0); valid until the next push.
+  const MemorySums& sums();
+  /// Appends σ^M (sources × columns), M = size(), with its weight w_M (e.g. ½Δt at M = 0, then Δt).
+  void push(const Eigen::Ref<const Eigen::MatrixXd>& sigma, double weight);
+
+ private:
+  void far_part(int block_start);
+  void add_product(MemoryKind kind, int lag, Index source_col, Index cols, Eigen::Ref<Eigen::MatrixXd> out);
+  ConvolutionHistory& history_;
+  Index columns_;
+  int block_;
+  int pushed_ = 0;
+  int far_done_ = -1;  ///< block start whose far part is in partial_
+  std::vector<MemoryKind> kinds_;
+  Eigen::MatrixXd weighted_;   ///< sources × (steps+1)·columns: w_m σ^m, step m at columns m·columns…
+  Eigen::MatrixXf weighted_single_;  ///< the same in single precision (single storage only)
+  std::array<Eigen::MatrixXd, 3> partial_;  ///< rows × B·columns: far-part sums of the block's steps
+  Eigen::MatrixXf product_single_;
+  MemorySums sums_;
+  int sums_step_ = -1;
 };
 
 }  // namespace seakeep::bem

@@ -49,15 +49,22 @@ class TransientSolver {
   [[nodiscard]] Eigen::VectorXd impulsive_gradient_x(const Eigen::VectorXd& normal_velocity) const;
 
   [[nodiscard]] const BemPanels& panels() const noexcept { return panels_; }
-  [[nodiscard]] int steps_taken() const noexcept { return static_cast<int>(sigma_.size()); }
+  [[nodiscard]] int steps_taken() const noexcept { return steps_; }
   [[nodiscard]] double dt() const noexcept { return history_.options().dt; }
+
+  /// The history, e.g. for its kernel_evaluations() and bytes_required().
+  [[nodiscard]] const ConvolutionHistory& history() const noexcept { return history_; }
 
  private:
   static BemPanels with_lid(const geometry::PanelMesh& wetted, const LidOptions& lid);
   BemPanels panels_;
   RankineSystem rankine_;
   ConvolutionHistory history_;
-  std::vector<Eigen::VectorXd> sigma_;  ///< body and lid strengths of each step
+  /// The memory sums, blocked (HistoryOptions::block_size > 1); with block_size = 1 the plain
+  /// per-step loop over sigma_ is used instead.
+  MemoryConvolution memory_;
+  std::vector<Eigen::VectorXd> sigma_;  ///< body and lid strengths of each step (plain sum only)
+  int steps_ = 0;
 };
 
 }  // namespace seakeep::bem
