@@ -14,22 +14,97 @@
 
 namespace seakeep::io {
 
+const std::vector<CaseKey>& case_keys() {
+  // table, key, type, unit, default (TOML literal), default in words, valid, description
+  static const std::vector<CaseKey> keys{
+      {"", "title", "string", "", "\"\"", "", "any", "free text echoed in the log and in summary.json"},
+      {"", "level", "integer", "", "1", "", "1, 2 (3, 4 are accepted by the parser but refused by the run: not implemented yet)",
+       "force level of Singh & Sen (2007) §2: 1 linear, 2 Froude–Krylov and hydrostatics on the exact wetted hull"},
+      {"", "hull", "table", "", "", "", "", "[hull]: the hull and its panels"},
+      {"", "loading", "table", "", "", "", "", "[loading]: mass properties (optional)"},
+      {"", "speed", "table", "", "", "", "", "[speed]: forward speed (optional)"},
+      {"", "wave", "table", "", "", "", "", "[wave]: the incident wave"},
+      {"", "time", "table", "", "", "", "", "[time]: time stepping (required)"},
+      {"", "dofs", "table", "", "", "", "", "[dofs]: free degrees of freedom"},
+      {"", "output", "table", "", "", "", "", "[output]: the relative-motion probe and the analysis window"},
+      {"", "environment", "table", "", "", "", "", "[environment]: water density and gravity"},
+
+      {"hull", "name", "string", "", "\"wigley\"", "",
+       "wigley, wigley-parabolic, s175, hemisphere:radius=R, cylinder:radius=R,draft=T (checked by the run; mesh "
+       "files and offsets tables are refused by `run`)",
+       "the hull surface (the same names as the HULL argument of the other commands)"},
+      {"hull", "panels_length", "integer", "", "40", "", "≥ 2", "panels along the length of the mean wetted hull (per side)"},
+      {"hull", "panels_girth", "integer", "", "10", "", "≥ 1",
+       "panels along the girth of the mean wetted hull (per side); the level-2 to-deck mesh uses twice this"},
+      {"hull", "fk_subdivision", "integer", "", "4", "", "1 to 16",
+       "each panel is split n × n for the Froude–Krylov and hydrostatic quadrature"},
+
+      {"loading", "mass", "number", "kg", "", "ρ∇ of the mean wetted mesh (floating at rest)", "> 0", "body mass"},
+      {"loading", "cog", "array of 3 numbers", "m", "", "(LCB, 0, 0) on the waterline; s175: its data file's LCG, VCG",
+       "finite", "centre of gravity in the hull frame (x from midship forward, z up from the waterline)"},
+      {"loading", "radii_of_gyration", "array of 3 numbers", "m", "",
+       "(0.35 B, 0.25 L, 0.25 L); s175: r44, r55, r66 of its data file", "finite", "k_xx, k_yy, k_zz about G"},
+
+      {"speed", "froude", "number", "", "", "zero speed", "finite",
+       "Froude number Fn = U/√(gL), L the hull length; give this or m_per_s, not both (forward speed: see the note below)"},
+      {"speed", "m_per_s", "number", "m/s", "", "zero speed", "finite",
+       "forward speed U; give this or froude, not both (forward speed: see the note below)"},
+
+      {"wave", "type", "string", "", "\"regular\"", "", "regular, ittc, jonswap, none", "none: calm water (free decay)"},
+      {"wave", "length_ratio", "number", "", "", "regular: one of length_ratio, length, period is required", "> 0",
+       "regular: wave length over hull length λ/L"},
+      {"wave", "length", "number", "m", "", "see length_ratio", "> 0", "regular: wave length λ"},
+      {"wave", "period", "number", "s", "", "see length_ratio", "> 0", "regular: wave period (deep-water dispersion)"},
+      {"wave", "steepness", "number", "", "", "regular: one of steepness, amplitude is required",
+       "gives an amplitude ≥ 0 (checked by the run)", "regular: wave steepness kA"},
+      {"wave", "amplitude", "number", "m", "", "see steepness", "≥ 0 (checked by the run)", "regular: wave amplitude A"},
+      {"wave", "significant_height", "number", "m", "", "required for ittc and jonswap", "> 0", "irregular: H_s"},
+      {"wave", "mean_period", "number", "s", "", "required for ittc", "> 0", "ITTC: mean period T1 = 2π m0/m1"},
+      {"wave", "peak_period", "number", "s", "", "required for jonswap", "> 0", "JONSWAP: peak period T_p"},
+      {"wave", "gamma", "number", "", "3.3", "", "> 0 (parser); 1 to 10 (JONSWAP spectrum)",
+       "JONSWAP peak enhancement factor γ"},
+      {"wave", "components", "integer", "", "200", "", "1 to 100000 (checked by the sea)",
+       "irregular: number of components (equal-energy bins)"},
+      {"wave", "seed", "integer", "", "1", "", "≥ 0", "irregular: seed of the random phases (same seed, same sea)"},
+      {"wave", "heading_deg", "number", "deg", "180.0", "", "finite",
+       "direction the waves travel, from +x; 180 = head seas"},
+
+      {"time", "dt", "number", "s", "", "required", "> 0 and within the integrator's stability bound (checked by the run)",
+       "time step Δt"},
+      {"time", "duration", "number", "s", "", "required", "≥ dt", "simulated time"},
+      {"time", "integrator", "string", "", "\"rk4\"", "", "rk4, euler, semi_implicit_euler",
+       "time integrator; euler is the paper's forward Euler"},
+      {"time", "ramp", "number", "s", "0.0", "", "finite; ≤ 0: no ramp", "the incident wave is switched on smoothly over this time"},
+
+      {"dofs", "free", "array of strings", "", "[\"heave\", \"pitch\"]", "",
+       "names from surge, sway, heave, roll, pitch, yaw", "free degrees of freedom; the others are held at 0"},
+
+      {"output", "probe", "array of 3 numbers", "m", "", "(L/2, 0, −T): the forward perpendicular at the keel", "finite",
+       "hull-frame point for relative motion, relative velocity and slamming"},
+      {"output", "slam_coefficient", "number", "", "1.0", "", "> 0", "k_s of the slam pressure p_s = ½ k_s ρ V_R²"},
+      {"output", "transient", "number", "s", "-1.0", "", "finite; < 0: half of time.duration",
+       "summary.json analyses t ≥ this time (after the transient)"},
+
+      {"environment", "rho", "number", "kg/m³", "1025.0", "", "> 0", "water density ρ"},
+      {"environment", "g", "number", "m/s²", "9.81", "", "> 0", "gravitational acceleration g"},
+  };
+  return keys;
+}
+
+std::string dotted_name(const CaseKey& key) {
+  return key.table.empty() ? std::string(key.key) : std::string(key.table) + "." + std::string(key.key);
+}
+
 namespace {
 
-/// Keys allowed in each table ("" is the top level); a key naming a table is listed with its table.
+/// Keys allowed in each table ("" is the top level), from case_keys(); a key naming a table is
+/// listed with its table.
 const std::map<std::string, std::set<std::string>>& schema() {
-  static const std::map<std::string, std::set<std::string>> keys{
-      {"", {"title", "level", "hull", "loading", "speed", "wave", "time", "dofs", "output", "environment"}},
-      {"hull", {"name", "panels_length", "panels_girth", "fk_subdivision"}},
-      {"loading", {"mass", "cog", "radii_of_gyration"}},
-      {"speed", {"froude", "m_per_s"}},
-      {"wave", {"type", "length_ratio", "length", "period", "steepness", "amplitude", "significant_height",
-                "mean_period", "peak_period", "gamma", "components", "seed", "heading_deg"}},
-      {"time", {"dt", "duration", "integrator", "ramp"}},
-      {"dofs", {"free"}},
-      {"output", {"probe", "slam_coefficient", "transient"}},
-      {"environment", {"rho", "g"}},
-  };
+  static const std::map<std::string, std::set<std::string>> keys = [] {
+    std::map<std::string, std::set<std::string>> m;
+    for (const CaseKey& k : case_keys()) m[std::string(k.table)].insert(std::string(k.key));
+    return m;
+  }();
   return keys;
 }
 

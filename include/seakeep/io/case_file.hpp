@@ -6,6 +6,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <seakeep/core/types.hpp>
@@ -65,6 +66,27 @@ struct Case {
   double rho = 1025.0;
   double g = 9.81;
 };
+
+/// One key that the case-file parser accepts, with what docs/case-file.md says about it (that page
+/// is tested against this table, and the parser checks keys against it, so neither can drift).
+struct CaseKey {
+  std::string_view table;          ///< "" for the top level, else the [table] it belongs to
+  std::string_view key;            ///< name inside the table; a top-level key of type "table" names a table
+  std::string_view type;           ///< "string", "integer", "number", "array of 3 numbers", "array of strings" or "table"
+  std::string_view unit;           ///< SI unit, "" when dimensionless
+  /// The parser's default as a TOML literal (setting the key to it changes nothing); "" when the key
+  /// has no default or a derived one (see default_note).
+  std::string_view default_value;
+  std::string_view default_note;   ///< the default in words where there is no literal ("required", ...)
+  std::string_view valid;          ///< what is accepted (by the parser or, where stated, by the run)
+  std::string_view description;
+};
+
+/// Every key the parser accepts, table by table ("" first), in documentation order.
+const std::vector<CaseKey>& case_keys();
+
+/// "table.key", or "key" at the top level.
+std::string dotted_name(const CaseKey& key);
 
 /// Reads a case file; `overrides` are `key=value` strings with dotted keys (e.g. `level=2`,
 /// `wave.length_ratio=1.5`) applied before the case is checked; the value is TOML (numbers, strings
