@@ -2,6 +2,7 @@
 #include <seakeep/bem/radiation.hpp>
 
 #include <cmath>
+#include <complex>
 #include <memory>
 
 #include <seakeep/core/error.hpp>
@@ -59,6 +60,16 @@ RadiationIrf radiation_irf(const geometry::PanelMesh& wetted, const RadiationOpt
   irf.reference = options.reference;
   irf.modes = options.modes;
   irf.speed = options.speed;
+  irf.rho = options.rho;
+  irf.g = options.g;
+  if (options.record_potentials) {
+    irf.potential_infinite = Eigen::MatrixXd::Zero(n, 6);
+    for (Index c = 0; c < nk; ++c) irf.potential_infinite.col(forced[static_cast<std::size_t>(c)]) = phi_inf.col(c).head(n);
+    irf.potential_memory.assign(static_cast<std::size_t>(steps) + 1, Eigen::MatrixXd::Zero(n, 6));
+    irf.collocation = panels.collocation;
+    irf.normals = panels.normals;
+    irf.areas = panels.areas;
+  }
   const Eigen::MatrixXd a_inf = -options.rho * weights.transpose() * phi_inf;  // 6 × nk
   for (Index c = 0; c < nk; ++c) irf.added_mass_infinite.col(forced[static_cast<std::size_t>(c)]) = a_inf.col(c);
   if (moving) {
@@ -92,6 +103,10 @@ RadiationIrf radiation_irf(const geometry::PanelMesh& wetted, const RadiationOpt
     s_new = rankine.solve(-rhs, -phi.bottomRows(nl));
     const Eigen::MatrixXd phi_body = rankine.potential * s_new + phi.topRows(n);
     force[static_cast<std::size_t>(M)].noalias() = weights.transpose() * phi_body;  // Σ φ n_j a
+    if (options.record_potentials) {
+      Eigen::MatrixXd& record = irf.potential_memory[static_cast<std::size_t>(M)];
+      for (Index c = 0; c < nk; ++c) record.col(forced[static_cast<std::size_t>(c)]) = phi_body.col(c);
+    }
     if (moving) {
       phi_x.noalias() += rankine.gradient_x * s_new;
       force_x[static_cast<std::size_t>(M)].noalias() = weights.transpose() * phi_x;
@@ -119,6 +134,53 @@ RadiationIrf radiation_irf(const geometry::PanelMesh& wetted, const RadiationOpt
     }
   }
   return irf;
+}
+
+std::vector<std::complex<double>> piecewise_linear_fourier_weights(double omega, double dt, int steps) {
+  SEAKEEP_VERIFY(std::isfinite(omega) && omega > 0.0, "frequency {} rad/s must be positive", omega);
+  SEAKEEP_VERIFY(dt > 0.0 && steps >= 1, "Fourier weights need a positive step ({} s) and at least one interval ({})", dt, steps);
+  using C = std::complex<double>;
+  // On [t_m, t_m + h] with u = t − t_m: ∫ e^{−iωu} du = (1 − e^{−iωh})/(iω) and
+  // (1/h) ∫ u e^{−iωu} du = i e^{−iωh}/ω − (1 − e^{−iωh})/(ω² h); the left node takes the
+  // difference, the right node the second integral, both times e^{−iωt_m}.
+  const C i(0.0, 1.0);
+  const C eh = std::exp(-i * omega * dt);
+  const C whole = (1.0 - eh) / (i * omega);
+  const C right = i * eh / omega - (1.0 - eh) / (omega * omega * dt);
+  const C left = whole - right;
+  std::vector<C> w(static_cast<std::size_t>(steps) + 1, C(0.0));
+  for (int m = 0; m < steps; ++m) {
+    const C shift = std::exp(-i * omega * (m * dt));
+    w[static_cast<std::size_t>(m)] += shift * left;
+    w[static_cast<std::size_t>(m) + 1] += shift * right;
+  }
+  return w;
+}
+
+Mat6 zero_frequency_added_mass(const RadiationIrf& irf) {
+  SEAKEEP_VERIFY(irf.kernel.size() >= 2, "zero-frequency added mass: the impulse response has {} samples", irf.kernel.size());
+  // ∫ t K dt over [a, a + h] for K linear from K_a to K_b: K_a (a h/2 + h²/6) + K_b (a h/2 + h²/3).
+  const double h = irf.dt;
+  Mat6 moment = Mat6::Zero();
+  for (std::size_t i = 0; i + 1 < irf.kernel.size(); ++i) {
+    const double a = static_cast<double>(i) * h;
+    moment += irf.kernel[i] * (a * h / 2.0 + h * h / 6.0) + irf.kernel[i + 1] * (a * h / 2.0 + h * h / 3.0);
+  }
+  return irf.added_mass_infinite - moment;
+}
+
+Eigen::MatrixXcd radiation_potentials(const RadiationIrf& irf, double omega) {
+  SEAKEEP_VERIFY(!irf.potential_memory.empty() && irf.potential_infinite.size() > 0,
+                 "radiation potentials: the impulse response was run without record_potentials");
+  const int steps = static_cast<int>(irf.potential_memory.size()) - 1;
+  const auto w = piecewise_linear_fourier_weights(omega, irf.dt, steps);
+  Eigen::MatrixXcd phi = irf.potential_infinite.cast<std::complex<double>>();
+  for (int m = 0; m <= steps; ++m) {
+    const std::complex<double> wm = w[static_cast<std::size_t>(m)];
+    phi.real() += wm.real() * irf.potential_memory[static_cast<std::size_t>(m)];
+    phi.imag() += wm.imag() * irf.potential_memory[static_cast<std::size_t>(m)];
+  }
+  return phi;
 }
 
 FrequencyCoefficients frequency_coefficients(const RadiationIrf& irf, const std::vector<double>& omega) {

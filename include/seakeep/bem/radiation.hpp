@@ -4,7 +4,14 @@
 /// transforms to added mass A(ω) and damping B(ω) (Cummins 1962; Ogilvie 1964):
 ///   F_j(t) = −A∞_jk ẍ_k − ∫0^t K_jk(t − τ) ẋ_k(τ) dτ,
 ///   B_jk(ω) = ∫0^∞ K_jk(t) cos ωt dt,   A_jk(ω) = A∞_jk − (1/ω) ∫0^∞ K_jk(t) sin ωt dt.
+/// On request (RadiationOptions::record_potentials) the run keeps the panel potentials of each
+/// mode's impulse response, φ_k(t) = φ∞_k δ(t) + χ_k(t), whose transform is the frequency-domain
+/// radiation potential per unit velocity, φ_k(ω) = φ∞_k + ∫0^∞ χ_k(t) e^{−iωt} dt (time factor
+/// e^{iωt}, velocity Re(U e^{iωt}), ∂φ_k/∂n = n_k with n out of the body); with it
+/// A_jk − i B_jk/ω = −ρ ∬ φ_k n_j dS, and the Haskind relation gives the excitation force without
+/// a diffraction run (excitation.hpp).
 #include <array>
+#include <complex>
 #include <vector>
 
 #include <seakeep/bem/convolution_history.hpp>
@@ -37,6 +44,9 @@ struct RadiationOptions {
   double speed = 0.0;
   /// The waterline line integral of eq. (12) at speed (HistoryOptions::waterline_integral).
   bool waterline_integral = true;
+  /// Keep φ∞ and the memory potential χ(t_m) on the body panels of every forced mode
+  /// (N × 6 doubles per step; RadiationIrf::potential_*), for radiation_potentials and Haskind.
+  bool record_potentials = false;
 };
 
 /// A∞ and K(t) at t_m = m Δt, m = 0..M; columns of modes not forced are zero.
@@ -50,6 +60,17 @@ struct RadiationIrf {
   /// −B∞ ẋ at speed (zero at U = 0), so F = −A∞ ẍ − B∞ ẋ − ∫ K ẋ dτ.
   Mat6 damping_infinite = Mat6::Zero();
   std::array<bool, 6> modes{};
+  /// Recorded potentials (RadiationOptions::record_potentials; empty otherwise), body panels only:
+  /// φ∞ (N × 6, the Rankine response to a unit velocity impulse, column k for mode k) and the
+  /// memory part χ(t_m) (N × 6 for m = 0..M, χ(0) = 0); columns of modes not forced are zero.
+  Eigen::MatrixXd potential_infinite;
+  std::vector<Eigen::MatrixXd> potential_memory;
+  /// The panels the potentials live on: collocation points, unit normals (out of the body), areas.
+  Points collocation;
+  Points normals;
+  Eigen::VectorXd areas;
+  double rho = default_sea_water_density;  ///< of the run [kg/m³]
+  double g = default_gravity;              ///< of the run [m/s²]
 };
 
 /// Runs the impulse-response problem: a velocity impulse in each forced mode at t = 0. The
@@ -65,5 +86,19 @@ struct FrequencyCoefficients {
   std::vector<Mat6> damping;
 };
 FrequencyCoefficients frequency_coefficients(const RadiationIrf& irf, const std::vector<double>& omega);
+
+/// The zero-frequency limit A(0) = A∞ − ∫0^T t K(t) dt (the ω → 0 limit of
+/// frequency_coefficients, piecewise-linear K; exact only as far as K has decayed by the end of
+/// the record). Written as WAMIT's PER = −1 row, which HydroDyn requires.
+Mat6 zero_frequency_added_mass(const RadiationIrf& irf);
+
+/// Frequency-domain radiation potentials per unit velocity on the body panels at ω > 0 (N × 6,
+/// complex; time factor e^{iωt}): φ_k(ω) = φ∞_k + ∫0^T χ_k(t) e^{−iωt} dt, the piecewise-linear
+/// χ integrated exactly as in frequency_coefficients. Needs a run with record_potentials.
+Eigen::MatrixXcd radiation_potentials(const RadiationIrf& irf, double omega);
+
+/// Weights w_m with ∫0^{MΔt} f(t) e^{−iωt} dt = Σ_m w_m f(t_m) for f linear between the samples
+/// t_m = mΔt, m = 0..M (exact for the interpolant; ω > 0).
+std::vector<std::complex<double>> piecewise_linear_fourier_weights(double omega, double dt, int steps);
 
 }  // namespace seakeep::bem
