@@ -291,6 +291,11 @@ int run(int argc, char** argv) {
   run_cmd->add_option("CASE", run_args.case_file, "case file (TOML), e.g. examples/cases/fig06_wigley_fn020_wl12_ka008.toml")->required();
   run_cmd->add_option("--set", run_args.overrides, "override a case key, e.g. --set level=2 --set wave.length_ratio=1.5");
   run_cmd->add_option("--out", run_args.out, "output folder (default: out)");
+  run_cmd->add_option("--vtk-every", run_args.vtk_every,
+                      "every N steps (and at t = 0) write the wetted hull (pressure, phi, wet/dry) and the incident "
+                      "wave patch as .vtp files under OUT/vtk/, listed in the ParaView collection OUT/run.pvd")
+      ->check(CLI::NonNegativeNumber);
+  run_cmd->add_flag("--quiet", run_args.quiet, "no progress bar and no opening line: only the final summary line on stderr");
 #endif
 
   double green_g = 9.81;

@@ -1,12 +1,19 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "run_case.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <ostream>
+#include <utility>
+
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -15,6 +22,8 @@
 #include <seakeep/core/error.hpp>
 #include <seakeep/core/progress.hpp>
 #include <seakeep/geometry/offsets_hull.hpp>
+#include <seakeep/geometry/panel_mesh.hpp>
+#include <seakeep/geometry/panelise.hpp>
 #include <seakeep/io/case_file.hpp>
 #include <seakeep/motion/simulation.hpp>
 #include <seakeep/post/analysis.hpp>
@@ -35,6 +44,129 @@ namespace {
 constexpr const char* columns[] = {"t", "surge", "sway", "heave", "roll", "pitch", "yaw", "rel_motion", "rw1", "rw2",
                                    "rw3", "rel_velocity", "rvel1", "rvel2", "rvel3", "slam_pressure"};
 constexpr int n_columns = 16;
+
+/// The progress of `seakeep run` on stderr: a bar with simulated time, steps per second and the
+/// time left, redrawn at most four times a second, only when stderr is a terminal and not --quiet;
+/// the final summary line is printed in every case (finish()).
+class RunProgress {
+ public:
+  RunProgress(bool draw, int steps, double duration)
+      : draw_(draw), steps_(steps), duration_(duration), start_(std::chrono::steady_clock::now()) {}
+
+  void update(double fraction) {
+    if (!draw_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (fraction < 1.0 && now - last_ < std::chrono::milliseconds(250)) return;
+    last_ = now;
+    if (!started_) {  // the rate counts from the first step, after the model was built
+      started_ = true;
+      first_ = now;
+      first_fraction_ = fraction;
+    }
+    const double stepping = std::chrono::duration<double>(now - first_).count();
+    const double rate = stepping > 0.0 ? (fraction - first_fraction_) * steps_ / stepping : 0.0;
+    const double left = rate > 0.0 ? (1.0 - fraction) * steps_ / rate : 0.0;
+    constexpr int width = 30;
+    const int filled = std::min(width, static_cast<int>(fraction * width));
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(width, '.');
+    std::fprintf(stderr, "\r[%s] %5.1f %%  t %.1f / %.1f s  %.1f steps/s  left %s   ", bar.c_str(), 100.0 * fraction,
+                 fraction * duration_, duration_, rate, clock(left).c_str());
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+
+  /// Ends the bar's line and prints the summary line.
+  void finish(std::ostream& log, const std::string& written) {
+    if (drawn_) std::fprintf(stderr, "\n");
+    const double elapsed = seconds(std::chrono::steady_clock::now());
+    fmt::print(log, "seakeep run: {} steps, {:.6g} s simulated in {:.3g} s ({:.3g} steps/s); wrote {}\n", steps_, duration_,
+               elapsed, elapsed > 0.0 ? steps_ / elapsed : 0.0, written);
+  }
+
+  [[nodiscard]] double elapsed() const { return seconds(std::chrono::steady_clock::now()); }
+
+ private:
+  [[nodiscard]] double seconds(std::chrono::steady_clock::time_point t) const {
+    return std::chrono::duration<double>(t - start_).count();
+  }
+  static std::string clock(double s) {
+    const long total = std::lround(s);
+    return fmt::format("{}:{:02d}:{:02d}", total / 3600, (total / 60) % 60, total % 60);
+  }
+
+  bool draw_;
+  bool drawn_ = false;
+  int steps_;
+  double duration_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_{};
+  bool started_ = false;
+  std::chrono::steady_clock::time_point first_{};
+  double first_fraction_ = 0.0;
+};
+
+/// A named per-cell field of a VTK XML PolyData file.
+using CellField = std::pair<std::string, Eigen::VectorXd>;
+
+/// Writes vertices and panels (−1 in column 3 for a triangle) as an ASCII VTK XML PolyData file
+/// (.vtp), the format ParaView's .pvd collections list, with per-cell fields.
+void write_vtp(const fs::path& path, const Points& vertices, const geometry::PanelIndices& panels, const std::vector<CellField>& fields) {
+  std::ofstream out(path);
+  if (!out) throw Error(fmt::format("cannot write {}", path.string()));
+  fmt::print(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+                  "<PolyData>\n<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
+                  "NumberOfPolys=\"{}\">\n",
+             vertices.rows(), panels.rows());
+  out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (Index v = 0; v < vertices.rows(); ++v) fmt::print(out, "{:.9g} {:.9g} {:.9g}\n", vertices(v, 0), vertices(v, 1), vertices(v, 2));
+  out << "</DataArray>\n</Points>\n<Polys>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (Index p = 0; p < panels.rows(); ++p) {
+    const int corners = panels(p, 3) < 0 ? 3 : 4;
+    for (int k = 0; k < corners; ++k) fmt::print(out, "{}{}", k ? " " : "", panels(p, k));
+    out << "\n";
+  }
+  out << "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
+  long offset = 0;
+  for (Index p = 0; p < panels.rows(); ++p) {
+    offset += panels(p, 3) < 0 ? 3 : 4;
+    fmt::print(out, "{}\n", offset);
+  }
+  out << "</DataArray>\n</Polys>\n";
+  if (!fields.empty()) fmt::print(out, "<CellData Scalars=\"{}\">\n", fields.front().first);
+  for (const auto& [name, values] : fields) {
+    if (values.size() != panels.rows()) throw Error(fmt::format("{}: field '{}' has {} values for {} cells", path.string(), name, values.size(), panels.rows()));
+    fmt::print(out, "<DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">\n", name);
+    for (Index p = 0; p < values.size(); ++p) fmt::print(out, "{:.9g}\n", values[p]);
+    out << "</DataArray>\n";
+  }
+  if (!fields.empty()) out << "</CellData>\n";
+  out << "</Piece>\n</PolyData>\n</VTKFile>\n";
+  if (!out) throw Error(fmt::format("error writing {}", path.string()));
+}
+
+/// One entry of the ParaView collection: a time, a part (0 hull, 1 wave) and a file relative to it.
+struct CollectionEntry {
+  double t;
+  int part;
+  std::string file;
+};
+
+/// Rewrites the .pvd collection (through a temporary file, so a reader never sees half of it).
+void write_pvd(const fs::path& path, const std::vector<CollectionEntry>& entries) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw Error(fmt::format("cannot write {}", tmp.string()));
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n<Collection>\n";
+    for (const auto& e : entries) {
+      fmt::print(out, "<DataSet timestep=\"{:.10g}\" group=\"\" part=\"{}\" name=\"{}\" file=\"{}\"/>\n", e.t, e.part,
+                 e.part == 0 ? "hull" : "incident_wave", e.file);
+    }
+    out << "</Collection>\n</VTKFile>\n";
+  }
+  fs::rename(tmp, path);
+}
 
 /// The incident wave of a case (length scale L for λ/L), switched on over the case's ramp.
 std::shared_ptr<const waves::IncidentWave> make_wave(const io::Case& c, double length, double* omega, double* k) {
@@ -87,6 +219,14 @@ Vec3 point_position(const Vec6& xi, const Vec3& cog, const Vec3& probe) {
 
 }  // namespace
 
+const std::vector<std::string>& timeseries_columns() {
+  static const std::vector<std::string> names(std::begin(columns), std::end(columns));
+  return names;
+}
+
+// Keep in step with the --version flag in commands.cpp (tests/cli/test_cli_vtk.cpp checks it).
+const char* seakeep_version() { return "0.1.0"; }
+
 int run_case(const RunArgs& args, std::ostream& log) {
   const io::Case c = io::read_case(args.case_file, args.overrides);
   HullInput input = parse_hull(c.hull, data_directory());
@@ -124,9 +264,13 @@ int run_case(const RunArgs& args, std::ostream& log) {
   setup.fk_subdivision = c.fk_subdivision;
   setup.g = c.g;
   setup.rho = c.rho;
-  if (args.progress) setup.progress = stderr_progress_reporter();
+  SEAKEEP_VERIFY(args.vtk_every >= 0, "--vtk-every {}: give a number of steps ≥ 1 (0: no VTK output)", args.vtk_every);
 
   const motion::SimulationInfo info = motion::check_setup(setup);
+  // The bar only where someone watches it: a terminal, and not --quiet.
+  auto progress = std::make_shared<RunProgress>(args.progress && !args.quiet && isatty(STDERR_FILENO) == 1,
+                                                info.steps, c.duration);
+  setup.progress = [progress](std::string_view, double fraction) { progress->update(fraction); };
   const Vec3 cog = info.mass_properties.cog;
   const Vec3 probe = c.probe ? *c.probe : Vec3(0.5 * p.length, 0.0, -p.draft);  // FP, keel
   const double probe_height = probe.z();
@@ -143,7 +287,97 @@ int run_case(const RunArgs& args, std::ostream& log) {
   double previous_t = 0.0;
   int nearest_panel = -1;
   const double h = 1e-4;
+
+  // VTK: the mean wetted mesh φ is solved on at levels 1–2 (the force model's, rebuilt here and
+  // checked against the panel count of the callback), drawn at the body's displaced pose, and the
+  // incident wave on a patch of 2L × L around the hull.
+  const fs::path vtk_dir = fs::path(args.out) / "vtk";
+  const fs::path pvd_path = fs::path(args.out) / "run.pvd";
+  std::vector<CollectionEntry> collection;
+  geometry::PanelMesh vtk_hull;
+  Points patch_vertices;
+  geometry::PanelIndices patch_panels;
+  constexpr int patch_nx = 40;
+  constexpr int patch_ny = 20;
+  if (args.vtk_every > 0) {
+    fs::create_directories(vtk_dir);
+    geometry::PanelisationOptions whole = setup.wetted_mesh;
+    whole.half = false;
+    vtk_hull = geometry::panelise_wetted(*setup.hull, whole);
+    patch_vertices.resize((patch_nx + 1) * (patch_ny + 1), 3);
+    patch_panels.resize(patch_nx * patch_ny, 4);
+    for (int j = 0; j <= patch_ny; ++j) {
+      for (int i = 0; i <= patch_nx; ++i) {
+        patch_vertices.row(j * (patch_nx + 1) + i) << p.length * (-1.0 + 2.0 * i / patch_nx),
+            p.length * (-0.5 + 1.0 * j / patch_ny), 0.0;
+      }
+    }
+    for (int j = 0; j < patch_ny; ++j) {
+      for (int i = 0; i < patch_nx; ++i) {
+        const int a = j * (patch_nx + 1) + i;
+        patch_panels.row(j * patch_nx + i) << a, a + 1, a + patch_nx + 2, a + patch_nx + 1;  // counter-clockwise from above
+      }
+    }
+  }
+  int sample_index = 0;
+  auto write_vtk_step = [&](const motion::TimeSample& s) {
+    const double shift = setup.speed * s.t;
+    const Index n = vtk_hull.panel_count();
+    const forces::PanelPotential* pp = s.panel_potential;
+    if (pp != nullptr && pp->potential.size() != n) {
+      throw Error(fmt::format("--vtk-every: the force model has {} panels but the wetted mesh rebuilt for VTK output has {}",
+                              pp->potential.size(), n));
+    }
+    Points moved(vtk_hull.vertex_count(), 3);
+    for (Index v = 0; v < moved.rows(); ++v) moved.row(v) = point_position(s.displacement, cog, vtk_hull.vertex(v)).transpose();
+    Eigen::VectorXd wet(n), p_incident(n), p_hydrostatic(n), p_disturbance = Eigen::VectorXd::Zero(n);
+    for (Index i = 0; i < n; ++i) {
+      const Vec3 x = point_position(s.displacement, cog, vtk_hull.centroid(i));
+      p_hydrostatic[i] = -c.rho * c.g * x.z();
+      if (setup.wave) {
+        const waves::WaveState w = setup.wave->evaluate(Vec3(x.x() + shift, x.y(), x.z()), s.t);
+        wet[i] = w.wet ? 1.0 : 0.0;
+        p_incident[i] = w.dynamic_pressure;
+      } else {
+        wet[i] = x.z() <= 0.0 ? 1.0 : 0.0;
+        p_incident[i] = 0.0;
+      }
+    }
+    std::vector<CellField> fields;
+    if (pp != nullptr) {
+      p_disturbance = -c.rho * pp->dphi_dt;
+      fields.emplace_back("pressure", p_disturbance + p_incident + p_hydrostatic);
+      fields.emplace_back("phi", pp->potential);
+      fields.emplace_back("dphi_dt", pp->dphi_dt);
+    } else {
+      fields.emplace_back("pressure", p_incident + p_hydrostatic);
+    }
+    fields.emplace_back("p_disturbance", p_disturbance);
+    fields.emplace_back("p_incident", p_incident);
+    fields.emplace_back("p_hydrostatic", p_hydrostatic);
+    fields.emplace_back("wet", wet);
+    const std::string stem = fmt::format("{:06d}.vtp", sample_index);
+    write_vtp(vtk_dir / ("hull_" + stem), moved, vtk_hull.panels, fields);
+
+    Points surface = patch_vertices;
+    Eigen::VectorXd elevation(patch_panels.rows());
+    for (Index v = 0; v < surface.rows(); ++v) {
+      surface(v, 2) = setup.wave ? setup.wave->elevation(surface(v, 0) + shift, surface(v, 1), s.t) : 0.0;
+    }
+    for (Index q = 0; q < patch_panels.rows(); ++q) {
+      double sum = 0.0;
+      for (int corner = 0; corner < 4; ++corner) sum += surface(patch_panels(q, corner), 2);
+      elevation[q] = 0.25 * sum;
+    }
+    write_vtp(vtk_dir / ("wave_" + stem), surface, patch_panels, {{"elevation", elevation}});
+    collection.push_back({s.t, 0, "vtk/hull_" + stem});
+    collection.push_back({s.t, 1, "vtk/wave_" + stem});
+    write_pvd(pvd_path, collection);
+  };
+
   auto on_sample = [&](const motion::TimeSample& s) {
+    if (args.vtk_every > 0 && sample_index % args.vtk_every == 0) write_vtk_step(s);
+    ++sample_index;
     Relative r;
     const double shift = setup.speed * s.t;  // the hull frame advances with the ship (x = x* + U t)
     const Vec3 x0 = point_position(Vec6::Zero(), cog, probe);
@@ -186,9 +420,12 @@ int run_case(const RunArgs& args, std::ostream& log) {
     series << "\n";
     series.flush();
   };
-  fmt::print(log, "{}: level {}, {} wetted panels, dt {} s, {} steps, mass {:.6g} t\n", c.title.empty() ? c.source : c.title,
-             c.level, info.wetted_panels, c.dt, info.steps, info.mass_properties.mass / 1000.0);
+  if (!args.quiet) {
+    fmt::print(log, "{}: level {}, {} wetted panels, dt {} s, {} steps, mass {:.6g} t\n", c.title.empty() ? c.source : c.title,
+               c.level, info.wetted_panels, c.dt, info.steps, info.mass_properties.mass / 1000.0);
+  }
   motion::simulate(setup, on_sample);
+  const double wall_time = progress->elapsed();
 
   // Summary: harmonics of the encounter frequency after the transient (regular waves), statistics
   // otherwise, and Ochi's slam count at the probe.
@@ -200,6 +437,12 @@ int run_case(const RunArgs& args, std::ostream& log) {
   fmt::print(summary, "  \"encounter_frequency\": {:.10g},\n  \"analysis_start\": {:.10g},\n  \"mass\": {:.10g},\n",
              encounter, t_start, info.mass_properties.mass);
   fmt::print(summary, "  \"wetted_panels\": {},\n  \"dt\": {:.10g},\n  \"steps\": {},\n", info.wetted_panels, c.dt, info.steps);
+  fmt::print(summary, "  \"seakeep_version\": \"{}\",\n  \"hull\": \"{}\",\n  \"wave\": \"{}\",\n  \"integrator\": \"{}\",\n",
+             seakeep_version(), c.hull, c.wave.type, c.integrator);
+  fmt::print(summary, "  \"duration\": {:.10g},\n  \"displaced_mass\": {:.10g},\n  \"cog\": [{:.10g}, {:.10g}, {:.10g}],\n",
+             c.duration, info.displaced_mass, cog.x(), cog.y(), cog.z());
+  fmt::print(summary, "  \"probe\": [{:.10g}, {:.10g}, {:.10g}],\n  \"wall_time_s\": {:.4g},\n", probe.x(), probe.y(),
+             probe.z(), wall_time);
   std::vector<double> height(data[0].size());
   for (std::size_t i = 0; i < height.size(); ++i) height[i] = probe_height + data[7][i];  // probe above the water when > 0
   fmt::print(summary, "  \"slams\": {},\n  \"responses\": {{\n",
@@ -218,7 +461,10 @@ int run_case(const RunArgs& args, std::ostream& log) {
     summary << (col + 1 < n_columns ? ",\n" : "\n");
   }
   summary << "  }\n}\n";
-  fmt::print(log, "wrote {} and {}\n", series_path.string(), (fs::path(args.out) / "summary.json").string());
+  summary.close();
+  std::string written = series_path.string() + ", " + (fs::path(args.out) / "summary.json").string();
+  if (args.vtk_every > 0) written += fmt::format(" and {} ({} VTK steps)", pvd_path.string(), collection.size() / 2);
+  progress->finish(log, written);
   return 0;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// `seakeep run CASE.toml [--set key=value ...] [--out DIR]`: one simulation from a case file.
+// `seakeep run CASE.toml [--set key=value ...] [--out DIR] [--vtk-every N] [--quiet]`: one simulation
+// from a case file.
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -11,11 +12,21 @@ struct RunArgs {
   std::string case_file;
   std::vector<std::string> overrides;  ///< key=value
   std::string out = "out";
-  bool progress = true;
+  bool progress = true;  ///< the progress bar (drawn only when stderr is a terminal)
+  bool quiet = false;    ///< no bar and no opening line: only the final summary line on the log
+  /// Every N steps (and at t = 0) write the wetted hull and the incident-wave patch as VTK XML
+  /// PolyData files under OUT/vtk/, listed in the ParaView collection OUT/run.pvd; 0: none.
+  int vtk_every = 0;
 };
 
-/// Runs the case; writes OUT/timeseries.csv as it goes and OUT/summary.json at the end; returns the
-/// exit status. Errors (bad case, bad value) are thrown as seakeep::Error.
+/// The columns of OUT/timeseries.csv, in order (docs/outputs.md).
+const std::vector<std::string>& timeseries_columns();
+
+/// The version `seakeep --version` prints and summary.json records.
+const char* seakeep_version();
+
+/// Runs the case; writes OUT/timeseries.csv as it goes (and the VTK collection when asked) and
+/// OUT/summary.json at the end; returns the exit status. Errors (bad case, bad value) are thrown as seakeep::Error.
 int run_case(const RunArgs& args, std::ostream& log);
 
 }  // namespace seakeep::cli

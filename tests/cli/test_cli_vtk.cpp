@@ -1,0 +1,252 @@
+// SPDX-License-Identifier: Apache-2.0
+// `seakeep run` end to end on a tiny case: the ParaView collection of --vtk-every (the files it
+// lists exist and parse with consistent counts), the outputs against docs/outputs.md (the
+// timeseries.csv header and the summary.json keys), and stderr when it is not a terminal.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "run_case.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+/// A fresh folder under the temporary directory.
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("seakeep_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// The Wigley hull on a coarse mesh in a small regular head wave: 20 s (more than two wave
+/// periods, which the harmonic summary needs) in 134 samples.
+const char* tiny_case = R"(title = "tiny"
+level = 1
+[hull]
+name = "wigley"
+panels_length = 8
+panels_girth = 3
+[wave]
+type = "regular"
+length_ratio = 1.2
+steepness = 0.04
+[time]
+dt = 0.15
+duration = 20.0
+ramp = 5.0
+[output]
+transient = 5.0
+)";
+
+/// The same in a small irregular (ITTC) head sea.
+std::string tiny_irregular_case() {
+  std::string text = tiny_case;
+  const std::string regular = "type = \"regular\"\nlength_ratio = 1.2\nsteepness = 0.04\n";
+  text.replace(text.find(regular), regular.size(),
+               "type = \"ittc\"\nsignificant_height = 1.0\nmean_period = 8.0\ncomponents = 20\nseed = 3\n");
+  return text;
+}
+
+/// Runs `seakeep run` on a case text in `dir` with extra options; returns the exit status.
+int run_tiny(const fs::path& dir, const std::string& options, const std::string& text = tiny_case) {
+  std::ofstream(dir / "tiny.toml") << text;
+  const std::string command = std::string("\"") + SEAKEEP_CLI_EXE + "\" run \"" + (dir / "tiny.toml").string() + "\" --out \"" +
+                              (dir / "out").string() + "\" " + options + " 2> \"" + (dir / "stderr.txt").string() + "\"";
+  return std::system(command.c_str());
+}
+
+/// Values of the attribute `name` of every element in an XML text.
+std::vector<std::string> attributes(const std::string& xml, const std::string& name) {
+  std::vector<std::string> out;
+  const std::regex re(" " + name + "=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator(); ++it) out.push_back((*it)[1]);
+  return out;
+}
+
+/// Numbers in the body of the DataArray whose Name is `name` (or the first unnamed one when empty).
+std::vector<double> data_array(const std::string& xml, const std::string& name) {
+  const std::string open = name.empty() ? "<DataArray type=\"Float64\" NumberOfComponents=\"3\"" : "Name=\"" + name + "\"";
+  const auto at = xml.find(open);
+  REQUIRE(at != std::string::npos);
+  const auto body = xml.find('>', at) + 1;
+  const auto end = xml.find("</DataArray>", body);
+  std::istringstream in(xml.substr(body, end - body));
+  std::vector<double> values;
+  double v = 0.0;
+  while (in >> v) values.push_back(v);
+  return values;
+}
+
+/// Names in the first column of the tables of one section ("## <title>") of docs/outputs.md.
+std::vector<std::string> documented(const std::string& section) {
+  const std::string text = read_text(fs::path(SEAKEEP_DATA_DIR) / ".." / "docs" / "outputs.md");
+  const auto start = text.find("## " + section);
+  REQUIRE(start != std::string::npos);
+  const auto next = text.find("\n## ", start + 3);
+  std::istringstream in(text.substr(start, next == std::string::npos ? std::string::npos : next - start));
+  std::vector<std::string> names;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("| `", 0) != 0) continue;
+    const auto close = line.find('`', 3);
+    names.push_back(line.substr(3, close - 3));
+  }
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("run --vtk-every writes a ParaView collection whose files exist and parse", "[cli][vtk]") {
+  const fs::path dir = fresh_dir("vtk");
+  REQUIRE(run_tiny(dir, "--vtk-every 40") == 0);
+  const fs::path out = dir / "out";
+  const std::string pvd = read_text(out / "run.pvd");
+  CHECK(pvd.find("type=\"Collection\"") != std::string::npos);
+  const auto files = attributes(pvd, "file");
+  const auto times = attributes(pvd, "timestep");
+  const auto parts = attributes(pvd, "part");
+  // Samples 0..133 (t = 0 and 133 steps): every 40th is 0, 40, 80, 120; a hull and a wave file each.
+  REQUIRE(files.size() == 8);
+  REQUIRE(times.size() == 8);
+  const std::vector<double> expected_t{0.0, 6.0, 12.0, 18.0};
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    INFO(files[k]);
+    CHECK(fs::exists(out / files[k]));
+    CHECK(std::stod(times[k]) == Approx(expected_t[k / 2]).margin(1e-9));
+    CHECK(parts[k] == (k % 2 == 0 ? "0" : "1"));
+    CHECK(files[k] == (k % 2 == 0 ? "vtk/hull_" : "vtk/wave_") + std::string(k / 2 == 0 ? "000000" : k / 2 == 1 ? "000040" : k / 2 == 2 ? "000080" : "000120") + ".vtp");
+  }
+
+  // A hull file: counts consistent, every field one value per panel, wet in {0, 1}.
+  const std::string hull = read_text(out / files[6]);
+  const int points = std::stoi(attributes(hull, "NumberOfPoints").at(0));
+  const int polys = std::stoi(attributes(hull, "NumberOfPolys").at(0));
+  CHECK(polys > 40);
+  CHECK(data_array(hull, "").size() == static_cast<std::size_t>(3 * points));
+  const auto offsets = data_array(hull, "offsets");
+  REQUIRE(offsets.size() == static_cast<std::size_t>(polys));
+  CHECK(data_array(hull, "connectivity").size() == static_cast<std::size_t>(offsets.back()));
+  for (double index : data_array(hull, "connectivity")) CHECK((index >= 0 && index < points));
+  for (const char* field : {"pressure", "phi", "dphi_dt", "p_disturbance", "p_incident", "p_hydrostatic", "wet"}) {
+    INFO(field);
+    const auto values = data_array(hull, field);
+    CHECK(values.size() == static_cast<std::size_t>(polys));
+    for (double v : values) CHECK(std::isfinite(v));
+  }
+  int wet = 0;
+  for (double v : data_array(hull, "wet")) {
+    CHECK((v == 0.0 || v == 1.0));
+    wet += v == 1.0 ? 1 : 0;
+  }
+  CHECK(wet > polys / 2);  // a small wave leaves most of the mean wetted hull wet
+  // The disturbance potential is not zero once the wave has reached the hull (t = 18 s).
+  double largest_phi = 0.0;
+  for (double v : data_array(hull, "phi")) largest_phi = std::max(largest_phi, std::abs(v));
+  CHECK(largest_phi > 1e-3);
+
+  // A wave file: the 40 × 20 patch, elevation within the wave amplitude (kA 0.04 at λ = 120 m: 0.76 m).
+  const std::string wave = read_text(out / files[7]);
+  CHECK(std::stoi(attributes(wave, "NumberOfPolys").at(0)) == 800);
+  CHECK(std::stoi(attributes(wave, "NumberOfPoints").at(0)) == 41 * 21);
+  const auto elevation = data_array(wave, "elevation");
+  REQUIRE(elevation.size() == 800);
+  double largest = 0.0;
+  for (double v : elevation) largest = std::max(largest, std::abs(v));
+  CHECK(largest > 0.3);
+  CHECK(largest < 0.77);
+}
+
+TEST_CASE("timeseries.csv and summary.json are what docs/outputs.md says", "[cli][docs]") {
+  const fs::path dir = fresh_dir("outputs");
+  REQUIRE(run_tiny(dir, "") == 0);
+  const fs::path out = dir / "out";
+
+  // timeseries.csv: the documented columns, in order, and the function that lists them.
+  std::ifstream series(out / "timeseries.csv");
+  std::string header;
+  REQUIRE(std::getline(series, header));
+  std::vector<std::string> written;
+  std::stringstream ss(header);
+  for (std::string name; std::getline(ss, name, ',');) written.push_back(name);
+  CHECK(written == documented("timeseries.csv"));
+  CHECK(written == seakeep::cli::timeseries_columns());
+
+  // summary.json: the documented top-level keys and the keys of each response entry.
+  const std::string summary = read_text(out / "summary.json");
+  std::set<std::string> top;
+  std::set<std::string> response;
+  const std::regex top_key("\n  \"([a-z_0-9]+)\":");
+  for (auto it = std::sregex_iterator(summary.begin(), summary.end(), top_key); it != std::sregex_iterator(); ++it) top.insert((*it)[1]);
+  const std::regex inner_key("\\{\"([a-z_]+)\":|, \"([a-z_]+)\":");
+  const auto heave = summary.find("\"heave\": {");
+  REQUIRE(heave != std::string::npos);
+  const std::string entry = summary.substr(heave + 9, summary.find('}', heave) - heave - 8);
+  for (auto it = std::sregex_iterator(entry.begin(), entry.end(), inner_key); it != std::sregex_iterator(); ++it) {
+    response.insert((*it)[1].matched ? (*it)[1].str() : (*it)[2].str());
+  }
+  std::set<std::string> documented_top;
+  for (const auto& k : documented("summary.json")) documented_top.insert(k);
+  std::set<std::string> documented_regular;
+  for (const auto& k : documented("Response entries, regular waves")) documented_regular.insert(k);
+  CHECK(top == documented_top);
+  CHECK(response == documented_regular);
+  // Every timeseries column but t has a response entry.
+  for (std::size_t i = 1; i < written.size(); ++i) CHECK(summary.find("\"" + written[i] + "\": {") != std::string::npos);
+  CHECK(summary.find(std::string("\"seakeep_version\": \"") + seakeep::cli::seakeep_version() + "\"") != std::string::npos);
+
+  // Irregular seas give statistics instead of harmonics, under the same top-level keys.
+  REQUIRE(run_tiny(dir, "", tiny_irregular_case()) == 0);
+  const std::string irregular = read_text(out / "summary.json");
+  const auto heave_irregular = irregular.find("\"heave\": {");
+  REQUIRE(heave_irregular != std::string::npos);
+  const std::string entry_irregular =
+      irregular.substr(heave_irregular + 9, irregular.find('}', heave_irregular) - heave_irregular - 8);
+  std::set<std::string> response_irregular;
+  for (auto it = std::sregex_iterator(entry_irregular.begin(), entry_irregular.end(), inner_key); it != std::sregex_iterator(); ++it) {
+    response_irregular.insert((*it)[1].matched ? (*it)[1].str() : (*it)[2].str());
+  }
+  std::set<std::string> documented_irregular;
+  for (const auto& k : documented("Response entries, irregular seas")) documented_irregular.insert(k);
+  CHECK(response_irregular == documented_irregular);
+  std::set<std::string> top_irregular;
+  for (auto it = std::sregex_iterator(irregular.begin(), irregular.end(), top_key); it != std::sregex_iterator(); ++it) {
+    top_irregular.insert((*it)[1]);
+  }
+  CHECK(top_irregular == documented_top);
+}
+
+TEST_CASE("run on a stderr that is not a terminal prints no bar, only the opening and summary lines", "[cli]") {
+  const fs::path dir = fresh_dir("quiet");
+  REQUIRE(run_tiny(dir, "") == 0);
+  const std::string plain = read_text(dir / "stderr.txt");
+  CHECK(plain.find('\r') == std::string::npos);
+  CHECK(plain.find("seakeep run: 133 steps") != std::string::npos);
+  CHECK(std::count(plain.begin(), plain.end(), '\n') == 2);
+  REQUIRE(run_tiny(dir, "--quiet") == 0);
+  const std::string quiet = read_text(dir / "stderr.txt");
+  CHECK(std::count(quiet.begin(), quiet.end(), '\n') == 1);
+  CHECK(quiet.rfind("seakeep run: 133 steps", 0) == 0);
+  // The version summary.json records is the one --version prints.
+  const std::string version = (dir / "version.txt").string();
+  REQUIRE(std::system((std::string("\"") + SEAKEEP_CLI_EXE + "\" --version > \"" + version + "\"").c_str()) == 0);
+  CHECK(read_text(version).find(seakeep::cli::seakeep_version()) != std::string::npos);
+}
