@@ -190,6 +190,12 @@ const Eigen::MatrixXf& ConvolutionHistory::coefficients_single(MemoryKind kind, 
   return single_[static_cast<std::size_t>(kind)][slot(lag)];
 }
 
+void ConvolutionHistory::prefill(int last_lag) {
+  SEAKEEP_VERIFY(last_lag >= 0 && last_lag <= options_.steps, "convolution history: lag {} outside 0..{}", last_lag,
+                 options_.steps);
+  for (int lag = options_.cache ? 1 : last_lag; lag >= 1 && lag <= last_lag; ++lag) compute(lag);
+}
+
 void ConvolutionHistory::compute(int lag) {
   SEAKEEP_VERIFY(lag >= 1 && lag <= options_.steps, "convolution history: lag {} outside 1..{}", lag, options_.steps);
   const auto l = static_cast<std::size_t>(lag);

@@ -122,6 +122,9 @@ class ConvolutionHistory {
   /// Switches to the tabulated kernel (owned by the caller) before any coefficient is computed;
   /// ParameterError once a lag has been computed (the history must not mix kernels).
   void use_kernel_table(const green::TransientKernelTable* table);
+  /// Computes lags 1 … last_lag now rather than on first use (e.g. before a timed run); with the
+  /// cache off it only computes last_lag.
+  void prefill(int last_lag);
   /// Number of transient-kernel evaluations done so far (for benchmarks and tests of the cache).
   [[nodiscard]] std::size_t kernel_evaluations() const noexcept { return evaluations_; }
 

@@ -52,6 +52,8 @@ class TransientSolver {
   [[nodiscard]] int steps_taken() const noexcept { return steps_; }
   [[nodiscard]] double dt() const noexcept { return history_.options().dt; }
 
+  /// Computes the memory coefficients of lags 1 … last_lag now (ConvolutionHistory::prefill).
+  void prefill_history(int last_lag) { history_.prefill(last_lag); }
   /// The history, e.g. for its kernel_evaluations() and bytes_required().
   [[nodiscard]] const ConvolutionHistory& history() const noexcept { return history_; }
 
