@@ -20,6 +20,18 @@ include(SeakeepDependencies)
 include(SeakeepWarnings)
 include(SeakeepLayer)
 
+# libFuzzer targets for the file parsers (tests/fuzz, docs/robustness.md), in their own build
+# directory: every library is built with coverage instrumentation, ASan and UBSan (clang only).
+option(SEAKEEP_FUZZ "Build the libFuzzer parser targets in tests/fuzz (clang only)" OFF)
+if(SEAKEEP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SEAKEEP_FUZZ=ON needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Layers, bottom to top; each links only to the layers below it (ARCHITECTURE.md).
 add_subdirectory(lib/core)
 add_subdirectory(lib/geometry)
@@ -38,6 +50,9 @@ endif()
 if(SEAKEEP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SEAKEEP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(SEAKEEP_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -231,10 +231,13 @@ std::vector<int> merge_points(const std::vector<Vec3>& points, double tol, std::
   grid.reserve(points.size());
   std::vector<int> index(points.size());
   unique.clear();
+  // Cell numbers are clamped before the conversion (a point 1e22 cells from the origin is not an
+  // int64): the clamped border cells only gather far points, whose distances are still compared.
+  auto cell_index = [cell](double coordinate) {
+    return static_cast<std::int64_t>(std::clamp(std::floor(coordinate / cell), -4e18, 4e18));
+  };
   auto cell_of = [&](const Vec3& x) {
-    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(x.x() / cell)),
-                                       static_cast<std::int64_t>(std::floor(x.y() / cell)),
-                                       static_cast<std::int64_t>(std::floor(x.z() / cell))};
+    return std::array<std::int64_t, 3>{cell_index(x.x()), cell_index(x.y()), cell_index(x.z())};
   };
   for (std::size_t i = 0; i < points.size(); ++i) {
     const Vec3& x = points[i];
@@ -582,9 +585,20 @@ GdfFile read_gdf_file(const std::filesystem::path& path, const MeshReadOptions& 
                                    t.empty() ? std::string("an empty line") : quoted(t[0])));
     }
   }
+  // A panel is 12 numbers, at least 23 bytes: a count that the rest of the file could not hold
+  // even at one byte per panel is refused before anything is sized by it (found by fuzzing: NPAN
+  // near 2^62 overflowed 4 * NPAN, and NPAN = 1e9 asked for 96 GB).
+  const std::size_t body_bytes =
+      lines.size() > 4 ? data.size() - static_cast<std::size_t>(lines[4].data() - data.data()) : 0;
+  if (static_cast<unsigned long>(npan) > body_bytes) {
+    throw InputError(file, 4,
+                     fmt::format("NPAN = {} panels cannot fit in the {} bytes after line 4 (each "
+                                 "panel is 12 coordinates): the file is truncated or NPAN is wrong",
+                                 npan, body_bytes));
+  }
   TokenStream tokens(lines, 4, true);
   RawPanels raw;
-  raw.corners.reserve(static_cast<std::size_t>(4 * npan));
+  raw.corners.reserve(4 * std::min(static_cast<std::size_t>(npan), body_bytes / 23 + 1));
   static constexpr const char* axis_name[3] = {"x", "y", "z"};
   for (long p = 0; p < npan; ++p) {
     Vec3 c[4];

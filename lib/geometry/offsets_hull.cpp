@@ -24,6 +24,10 @@ constexpr const char* csv_columns = "section_id, x, point_index, half_breadth_y,
 constexpr double centreline_tolerance = 1e-6;
 // Two rows of one section must share x to this tolerance [m] (same written value).
 constexpr double same_x_tolerance = 1e-6;
+// Largest |coordinate| accepted [m]. No hull spans 100 km; beyond that a value is a typing or unit
+// error, and girths 1e16 times a segment length lose the resolution of the arc-length
+// parametrisation (found by fuzzing: a half-breadth of 1e16 m gave NaN surface points).
+constexpr double max_offset_coordinate = 1e5;
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -118,6 +122,10 @@ constexpr int girth_samples_per_segment = 8;
 // Spacing of the added straight nodes of the deck extension [m]: the 1 m waterline spacing of
 // the S175 body plan.
 constexpr double extension_step = 1.0;
+// Cap on the nodes of one straight piece of the extension: a deck far above a section (a mistyped
+// z in the table) must not become millions of nodes (found by fuzzing: z = 750000 m made the
+// constructor run for minutes). 64 keeps the 1 m spacing for extensions up to 64 m.
+constexpr double max_extension_nodes = 64.0;
 
 // A section polyline keel → deck, with consecutive duplicates removed.
 struct Polyline {
@@ -153,7 +161,7 @@ Polyline extended_polyline(const OffsetsStation& station, double deck_z, double 
   const auto add_straight = [&poly](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     const double length = (b - a).norm();
     if (length <= 1e-9) return;
-    const int n = std::max(1, static_cast<int>(std::ceil(length / extension_step - 1e-9)));
+    const int n = static_cast<int>(std::clamp(std::ceil(length / extension_step - 1e-9), 1.0, max_extension_nodes));
     for (int i = 1; i <= n; ++i) poly.points.push_back(a + (b - a) * (static_cast<double>(i) / n));
   };
   const Eigen::Vector2d corner(std::min(cap, top.x() + slope * (z_corner - top.y())), z_corner);
@@ -255,6 +263,11 @@ OffsetsTable read_offsets_csv(const std::string& path, const OffsetsCsvOptions& 
         throw InputError(path, line_no,
                          fmt::format("column {} ({}) is '{}', not a finite number", c + 1, names[c],
                                      fields[static_cast<std::size_t>(c)]));
+      if (std::abs(*targets[c]) > max_offset_coordinate)
+        throw InputError(path, line_no,
+                         fmt::format("column {} ({}) is {} m, beyond the ±{} m an offsets table may "
+                                     "span (a typing or unit error?)",
+                                     c + 1, names[c], *targets[c], max_offset_coordinate));
     }
     if (!parse_long(fields[2], row.index))
       throw InputError(path, line_no,
@@ -347,7 +360,8 @@ void validate_offsets(const OffsetsTable& table) {
                  table.source, table.stations.size());
   for (std::size_t i = 0; i < table.stations.size(); ++i) {
     const auto& st = table.stations[i];
-    SEAKEEP_VERIFY(std::isfinite(st.x), "{}: x is not finite", describe_station(st, i));
+    SEAKEEP_VERIFY(std::isfinite(st.x) && std::abs(st.x) <= max_offset_coordinate,
+                   "{}: x is not finite or beyond ±{} m", describe_station(st, i), max_offset_coordinate);
     if (i > 0)
       SEAKEEP_VERIFY(st.x > table.stations[i - 1].x,
                      "{}: stations must have strictly increasing x (aft to fore); previous x = {} m",
@@ -358,6 +372,9 @@ void validate_offsets(const OffsetsTable& table) {
       const auto& p = st.points[j];
       SEAKEEP_VERIFY(std::isfinite(p.x()) && std::isfinite(p.y()), "{}: point {} is not finite",
                      describe_station(st, i), j);
+      SEAKEEP_VERIFY(std::abs(p.x()) <= max_offset_coordinate && std::abs(p.y()) <= max_offset_coordinate,
+                     "{}: point {} = ({}, {}) m lies beyond the ±{} m an offsets table may span",
+                     describe_station(st, i), j, p.x(), p.y(), max_offset_coordinate);
       SEAKEEP_VERIFY(p.x() >= 0.0, "{}: point {} has half-breadth {} m; half-breadths must be >= 0",
                      describe_station(st, i), j, p.x());
     }

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Builds the libFuzzer parser targets (tests/fuzz, SEAKEEP_FUZZ=ON, clang, ASan + UBSan) in
+# build-fuzz/ and fuzzes each for SEAKEEP_FUZZ_SECONDS (default 60) from a seed corpus of the real
+# files (data/, examples/cases/, tests/data/, tests/fuzz/seeds/) and the inputs of past findings
+# (tests/fuzz/regressions/<target>/, run first as part of the corpus). Targets run SEAKEEP_FUZZ_JOBS at a
+# time (default 2, the CI machine's cores). Any crash, hang (> SEAKEEP_FUZZ_TIMEOUT = 10 s per input), leak, sanitizer
+# report or contract violation fails the script; the reproducer is left in build-fuzz/findings/.
+# Usage: scripts/ci_fuzz.sh [target...]   (default: all six)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(clang libclang-rt-14-dev libomp-14-dev cmake make libeigen3-dev libboost-math-dev libfmt-dev
+          libtomlplusplus-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "ci_fuzz: installing Debian packages: ${missing[*]}" >&2
+  as_root=()
+  [[ $(id -u) -eq 0 ]] || as_root=(sudo)
+  "${as_root[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+seconds=${SEAKEEP_FUZZ_SECONDS:-60}
+jobs=${SEAKEEP_FUZZ_JOBS:-2}
+# Seconds one input may take before it counts as a hang; raise it only on a loaded machine.
+timeout=${SEAKEEP_FUZZ_TIMEOUT:-10}
+build=build-fuzz
+targets=("$@")
+((${#targets[@]})) || targets=(fuzz_gdf fuzz_stl fuzz_nemoh fuzz_offsets fuzz_case fuzz_green_eval)
+
+start=$SECONDS
+cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEAKEEP_FUZZ=ON \
+  -DSEAKEEP_BUILD_TESTS=OFF -DSEAKEEP_BUILD_EXAMPLES=OFF -DSEAKEEP_BUILD_CLI=OFF -DSEAKEEP_INSTALL=OFF >/dev/null
+cmake --build "$build" --target "${targets[@]}" -j 2
+echo "ci_fuzz: build $((SECONDS - start)) s" >&2
+
+# Seed corpora: the real files of each format, copied (libFuzzer adds to the first corpus dir).
+seed() {  # seed <target> <files...>
+  local t=$1 dir="$build/corpus/$1"
+  shift
+  mkdir -p "$dir"
+  for f in "$@" tests/fuzz/regressions/"$t"/*; do [[ -f $f ]] && cp -f "$f" "$dir/"; done
+  return 0
+}
+seed fuzz_gdf tests/data/meshes/*.gdf
+seed fuzz_stl tests/data/meshes/*.stl tests/fuzz/seeds/stl/*
+seed fuzz_nemoh tests/data/meshes/*.dat
+seed fuzz_offsets data/*.csv tests/fuzz/seeds/offsets/*
+seed fuzz_case examples/cases/*.toml tests/fuzz/seeds/case/*
+seed fuzz_green_eval tests/fuzz/seeds/green_eval/*
+
+mkdir -p "$build/findings" "$build/logs"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+run_one() {
+  local t=$1
+  local log="$build/logs/$t.log"
+  # -rss_limit_mb: an input that makes a reader allocate gigabytes is a finding, not an OOM kill.
+  if "$build/fuzz/$t" "$build/corpus/$t" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 \
+       -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/findings/$t-" >"$log" 2>&1; then
+    echo "ci_fuzz: $t: ok ($(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') runs," \
+         "corpus $(find "$build/corpus/$t" -type f | wc -l) files)" >&2
+  else
+    echo "ci_fuzz: $t: FAILED, see $log and $build/findings/" >&2
+    tail -40 "$log" >&2
+    return 1
+  fi
+}
+status=0
+pids=()
+for t in "${targets[@]}"; do
+  run_one "$t" &
+  pids+=($!)
+  if ((${#pids[@]} >= jobs)); then
+    wait "${pids[0]}" || status=1
+    pids=("${pids[@]:1}")
+  fi
+done
+for p in "${pids[@]}"; do wait "$p" || status=1; done
+echo "ci_fuzz: total $((SECONDS - start)) s, ${#targets[@]} targets x ${seconds} s, ${jobs} at a time" >&2
+exit "$status"
