@@ -66,19 +66,18 @@ struct FilledHistory {
   std::unique_ptr<bem::ConvolutionHistory> history;
 };
 
-FilledHistory& filled(int n, int steps, bool single, int block) {
-  static std::map<std::tuple<int, int, bool, int>, std::unique_ptr<FilledHistory>> cache;
-  auto& slot = cache[{n, steps, single, block}];
+FilledHistory& filled(int n, int steps, bool single) {
+  static std::map<std::tuple<int, int, bool>, std::unique_ptr<FilledHistory>> cache;
+  auto& slot = cache[{n, steps, single}];
   if (!slot) {
     cache.clear();  // one at a time: they take hundreds of MB
-    auto& fresh = cache[{n, steps, single, block}];
+    auto& fresh = cache[{n, steps, single}];
     fresh = std::make_unique<FilledHistory>();
     fresh->panels = bem::prepare_panels(wigley(n));
     bem::HistoryOptions opt;
     opt.dt = 0.25;
     opt.steps = steps;
     opt.kernel_table = &table();
-    opt.block_size = block;
     opt.storage = single ? bem::CoefficientStorage::single_precision : bem::CoefficientStorage::double_precision;
     fresh->history = std::make_unique<bem::ConvolutionHistory>(fresh->panels, opt);
     fresh->history->prefill(steps);
@@ -94,7 +93,7 @@ void BM_history_convolution(benchmark::State& state) {
   const int steps = static_cast<int>(state.range(1));
   const int block = static_cast<int>(state.range(2));
   const bool single = state.range(3) != 0;
-  FilledHistory& f = filled(n, steps, single, block);
+  FilledHistory& f = filled(n, steps, single);
   const Index ns = f.panels.source_count();
   std::mt19937_64 rng(1);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -102,7 +101,7 @@ void BM_history_convolution(benchmark::State& state) {
   double flops = 0.0;
   for (int m = 1; m <= steps; ++m) flops += 2.0 * m * static_cast<double>(f.panels.size() + ns) * static_cast<double>(ns);
   for (auto _ : state) {
-    bem::MemoryConvolution memory(*f.history, 1);
+    bem::MemoryConvolution memory(*f.history, 1, block);
     const auto t0 = Clock::now();
     double check = 0.0;
     for (int m = 0; m <= steps; ++m) {
@@ -113,6 +112,7 @@ void BM_history_convolution(benchmark::State& state) {
     benchmark::DoNotOptimize(check);
   }
   state.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Gflop"] = flops * 1e-9;  // per iteration: divide by the CPU time for the CPU rate
   state.counters["panels"] = static_cast<double>(f.panels.size());
   state.counters["cache_MiB"] = static_cast<double>(f.history->bytes_required()) / 1048576.0;
 }
@@ -133,6 +133,7 @@ void gemm_run(benchmark::State& state, Index rows, Index depth, Index cols) {
   }
   state.counters["GFLOPs"] =
       benchmark::Counter(2.0 * static_cast<double>(rows * depth * cols) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Gflop"] = 2.0 * static_cast<double>(rows * depth * cols) * 1e-9;
 }
 
 void BM_eigen_gemm(benchmark::State& state) {
@@ -146,11 +147,12 @@ void BM_eigen_gemm(benchmark::State& state) {
 }
 
 BENCHMARK(BM_eigen_gemm)->ArgNames({"N", "B", "single"})
-    ->Args({400, 32, 0})->Args({400, 64, 0})->Args({400, 0, 0})->Args({400, 32, 1})->Args({400, 64, 1})->Args({400, 0, 1})
+    ->Args({400, 8, 0})->Args({400, 16, 0})->Args({400, 32, 0})->Args({400, 64, 0})->Args({400, 0, 0})
+    ->Args({400, 8, 1})->Args({400, 16, 1})->Args({400, 32, 1})->Args({400, 64, 1})->Args({400, 0, 1})
     ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(0.3);
 BENCHMARK(BM_history_convolution)->ArgNames({"N", "steps", "B", "single"})
-    ->Args({400, 256, 1, 0})->Args({400, 256, 16, 0})->Args({400, 256, 32, 0})->Args({400, 256, 64, 0})
-    ->Args({400, 256, 1, 1})->Args({400, 256, 32, 1})->Args({400, 256, 64, 1})
+    ->Args({400, 256, 1, 0})->Args({400, 256, 8, 0})->Args({400, 256, 16, 0})->Args({400, 256, 32, 0})->Args({400, 256, 64, 0})
+    ->Args({400, 256, 1, 1})->Args({400, 256, 8, 1})->Args({400, 256, 16, 1})->Args({400, 256, 32, 1})->Args({400, 256, 64, 1})
     ->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // ---------------------------------------------------------------------------------------------

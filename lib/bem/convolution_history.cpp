@@ -297,9 +297,10 @@ void ConvolutionHistory::compute(int lag) {
   }
 }
 
-MemoryConvolution::MemoryConvolution(ConvolutionHistory& history, Index columns)
-    : history_(history), columns_(columns), block_(history.options().block_size) {
+MemoryConvolution::MemoryConvolution(ConvolutionHistory& history, Index columns, int block_size)
+    : history_(history), columns_(columns), block_(block_size == 0 ? history.options().block_size : block_size) {
   SEAKEEP_VERIFY(columns >= 1, "memory convolution: {} right-hand sides: must be at least 1", columns);
+  SEAKEEP_VERIFY(block_ >= 1, "memory convolution: block size {} steps: must be at least 1", block_);
   kinds_ = {MemoryKind::normal, MemoryKind::potential};
   if (history.moving()) kinds_.push_back(MemoryKind::gradient_x);
   const Index ns = history.sources();

@@ -174,8 +174,9 @@ struct MemorySums {
 
 class MemoryConvolution {
  public:
-  /// Sums against `history` (kept by reference; it must outlive this) for `columns` right-hand sides.
-  MemoryConvolution(ConvolutionHistory& history, Index columns);
+  /// Sums against `history` (kept by reference; it must outlive this) for `columns` right-hand
+  /// sides, in blocks of `block_size` steps (0: HistoryOptions::block_size of the history).
+  MemoryConvolution(ConvolutionHistory& history, Index columns, int block_size = 0);
 
   /// Number of source strengths pushed so far: the step M whose sums sums() gives.
   [[nodiscard]] int size() const noexcept { return pushed_; }
