@@ -60,3 +60,19 @@ endif()
 if(SEAKEEP_INSTALL)
   include(SeakeepInstall)
 endif()
+
+# API documentation: `cmake --build <dir> --target docs` runs Doxygen on the public headers and
+# docs/*.md into <dir>/docs/html when Doxygen is found (top level only); without Doxygen there is
+# no docs target and nothing else changes.
+if(SEAKEEP_IS_TOP_LEVEL)
+  find_package(Doxygen QUIET)
+  if(DOXYGEN_FOUND)
+    configure_file(${PROJECT_SOURCE_DIR}/docs/Doxyfile.in ${PROJECT_BINARY_DIR}/Doxyfile @ONLY)
+    add_custom_target(docs
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/docs
+      COMMAND Doxygen::doxygen ${PROJECT_BINARY_DIR}/Doxyfile
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      COMMENT "API documentation with Doxygen: ${PROJECT_BINARY_DIR}/docs/html/index.html"
+      VERBATIM)
+  endif()
+endif()
