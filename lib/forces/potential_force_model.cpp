@@ -22,7 +22,7 @@ Vec6 wrench(const Vec3& f, const Vec3& x, const Vec3& g) {
 }  // namespace
 
 PotentialForceModel::PotentialForceModel(const PotentialModelOptions& options)
-    : level_(options.level), options_(options), dt_(options.dt) {
+    : level_(options.level), options_(options), dt_(options.dt), speed_(options.speed) {
   SEAKEEP_VERIFY(options.level == Level::linear || options.level == Level::froude_krylov,
                  "potential force model: level {} ({}) is not implemented (levels 1 and 2 are)",
                  static_cast<int>(options.level), to_string(options.level));
@@ -33,6 +33,8 @@ PotentialForceModel::PotentialForceModel(const PotentialModelOptions& options)
                  options.mass.mass);
   SEAKEEP_VERIFY(options.rho > 0.0 && options.g > 0.0, "density {} and gravity {} must be positive", options.rho,
                  options.g);
+  SEAKEEP_VERIFY(std::isfinite(options.speed), "potential force model: forward speed U = {} m/s must be finite",
+                 options.speed);
   SEAKEEP_VERIFY(options.fk_subdivision >= 1 && options.fk_subdivision <= 16,
                  "Froude-Krylov subdivision {} must lie in 1..16", options.fk_subdivision);
   if (options.wave) {
@@ -57,10 +59,22 @@ PotentialForceModel::PotentialForceModel(const PotentialModelOptions& options)
   history.g = options.g;
   history.memory_budget_bytes = options.memory_budget_bytes;
   history.kernel_table = table_.get();
+  history.speed = speed_;
+  history.waterline_integral = options.waterline_integral;
   solver_ = std::make_unique<bem::TransientSolver>(wetted_, history);
   const bem::BemPanels& panels = solver_->panels();
   modes_ = bem::mode_normals(panels, cog);
   weights_ = (modes_.array().colwise() * panels.areas.array()).matrix();
+  steady_vn_ = Eigen::VectorXd::Zero(panels.size());
+  m_modes_ = Eigen::MatrixXd::Zero(panels.size(), 6);
+  if (speed_ != 0.0) {
+    if (options.steady_disturbance) steady_vn_ = speed_ * panels.normals.col(0);
+    if (options.m_terms) {
+      // U e_x·(Θ × n) = U (θ n_z − ψ n_y): pitch θ and yaw ψ turn the hull's normals in the stream.
+      m_modes_.col(4) = speed_ * panels.normals.col(2);
+      m_modes_.col(5) = -speed_ * panels.normals.col(1);
+    }
+  }
   phi_inf_.resize(panels.size(), 6);
   for (int k = 0; k < 6; ++k) phi_inf_.col(k) = solver_->impulsive_potential(modes_.col(k));
   // A∞_jk = −ρ ∬ φ∞_k n_j dS (n out of the body; the force on the body is ρ ∬ ∂φ/∂t n dS).
@@ -110,23 +124,34 @@ PotentialForceModel::PotentialForceModel(const PotentialModelOptions& options)
 PotentialForceModel::~PotentialForceModel() = default;
 
 Eigen::VectorXd PotentialForceModel::normal_velocity(const BodyState& state) const {
-  // v_n = V·n − ∂φ_I/∂n at the collocation points of the mean hull (n out of the body).
+  // v_n = V·n − ∂φ_I/∂n at the collocation points of the mean hull (n out of the body), plus at
+  // speed U n_x + U (θ n_z − ψ n_y); the wave is taken at the earth position x* + U t.
   Eigen::VectorXd vn = modes_ * state.velocity;
+  if (speed_ != 0.0) vn += steady_vn_ + m_modes_ * state.displacement;
   if (options_.wave) {
     const bem::BemPanels& p = solver_->panels();
     for (Index i = 0; i < p.size(); ++i) {
-      const Vec3 x = p.collocation.row(i).transpose();
+      const Vec3 x = earth(p.collocation.row(i).transpose(), state.t);
       vn[i] -= options_.wave->velocity(x, state.t).dot(p.normals.row(i).transpose());
     }
   }
   return vn;
 }
 
+Eigen::VectorXd PotentialForceModel::m_term_rate(const BodyState& state) const {
+  return m_modes_ * state.velocity;
+}
+
+Vec6 PotentialForceModel::speed_impulsive_force(const Eigen::VectorXd& vn) const {
+  return -options_.rho * speed_ * weights_.transpose() * solver_->impulsive_gradient_x(vn);
+}
+
 void PotentialForceModel::accept(const BodyState& state) {
   const int m = static_cast<int>(memory_projection_.size());
   SEAKEEP_VERIFY(std::abs(state.t - m * dt_) <= 1e-9 * std::max(1.0, state.t),
                  "force model: accepted time {} s is not step {} at Δt = {} s", state.t, m, dt_);
-  const bem::StepPotential sp = solver_->step(normal_velocity(state));
+  const Eigen::VectorXd vn = normal_velocity(state);
+  const bem::StepPotential sp = solver_->step(vn);
   memory_projection_.push_back(weights_.transpose() * sp.memory);
   const double rho = options_.rho;
   const auto& f = memory_projection_;
@@ -137,6 +162,11 @@ void PotentialForceModel::accept(const BodyState& state) {
     force = rho * (f[1] - f[0]) / dt_;
   } else if (n > 2) {
     force = rho * (3.0 * f[n - 1] - 4.0 * f[n - 2] + f[n - 3]) / (2.0 * dt_);
+  }
+  if (speed_ != 0.0) {
+    // The memory part of −ρ U ∬ ∂φ/∂x n dS: the total ∂φ/∂x less its impulsive part D_x A⁻¹ v_n.
+    const Eigen::VectorXd dx_memory = sp.gradient_x - solver_->impulsive_gradient_x(vn);
+    force -= rho * speed_ * weights_.transpose() * dx_memory;
   }
   memory_force_.push_back(force);
   // Panel values for derived responses: ∂φ_mem/∂t by the same differences, per panel.
@@ -150,6 +180,10 @@ void PotentialForceModel::accept(const BodyState& state) {
   panel_.potential = sp.impulsive + sp.memory;
   dphi_dt_known_ = dmem;
   if (options_.wave) dphi_dt_known_ -= solver_->impulsive_potential(incident_normal_acceleration(state.t));
+  if (speed_ != 0.0) {
+    // Earth-frame ∂φ/∂t = dφ/dt − U ∂φ/∂x at the moving panel; dφ/dt∞ gains the m-term rate.
+    dphi_dt_known_ += solver_->impulsive_potential(m_term_rate(state)) - speed_ * sp.gradient_x;
+  }
   panel_.dphi_dt = dphi_dt_known_;
 }
 
@@ -160,9 +194,17 @@ void PotentialForceModel::set_accepted_acceleration(const Vec6& acceleration) {
 Eigen::VectorXd PotentialForceModel::incident_normal_acceleration(double t) const {
   const bem::BemPanels& p = solver_->panels();
   Eigen::VectorXd a(p.size());
+  // d(u_I·n)/dt following the panel: ∂u_I/∂t + U ∂u_I/∂x at the earth position (∂/∂x by a
+  // centred difference over ±1e-5 of the hull length: relative error (k h)²/6 < 1e-9).
+  const double h = 1e-5 * std::max(1.0, options_.hull->particulars().length);
   for (Index i = 0; i < p.size(); ++i) {
-    const Vec3 x = p.collocation.row(i).transpose();
-    a[i] = options_.wave->acceleration(x, t).dot(p.normals.row(i).transpose());
+    const Vec3 x = earth(p.collocation.row(i).transpose(), t);
+    Vec3 du = options_.wave->acceleration(x, t);
+    if (speed_ != 0.0) {
+      const Vec3 dx(h, 0.0, 0.0);
+      du += speed_ * (options_.wave->velocity(x + dx, t) - options_.wave->velocity(x - dx, t)) / (2.0 * h);
+    }
+    a[i] = du.dot(p.normals.row(i).transpose());
   }
   return a;
 }
@@ -186,8 +228,10 @@ void PotentialForceModel::exact_wrench(const BodyState& state, Vec6* dynamic_par
   const Vec3 g_now = options_.mass.cog + state.displacement.head<3>();
   const waves::IncidentWave* wave = options_.wave.get();
   const double t = state.t;
+  const double shift = speed_ * t;  // the hull frame advances with the ship: x = x* + U t
   const geometry::SurfaceElevation eta =
-      wave ? geometry::SurfaceElevation([wave, t](double x, double y) { return wave->elevation(x, y, t); })
+      wave ? geometry::SurfaceElevation(
+                 [wave, t, shift](double x, double y) { return wave->elevation(x + shift, y, t); })
            : geometry::calm_water();
   const geometry::PanelMesh wet = geometry::clip_below(fine_, eta, pose);
   const double rho_g = options_.rho * options_.g;
@@ -198,7 +242,7 @@ void PotentialForceModel::exact_wrench(const BodyState& state, Vec6* dynamic_par
     const Vec3 c = wet.centroid(p);
     const Vec3 na = wet.normal(p) * wet.areas[p];
     if (wave) {
-      const double pd = wave->evaluate(c, t).dynamic_pressure;
+      const double pd = wave->evaluate(earth(c, t), t).dynamic_pressure;
       dyn -= wrench(pd * na, c, g_now);
     }
     // Hydrostatic p = −ρ g z: exact on each triangle of the fan, the moment by the edge-midpoint
@@ -230,7 +274,7 @@ ForceBreakdown PotentialForceModel::evaluate(const BodyState& state) const {
     if (options_.wave) {
       Eigen::VectorXd pd(fk_points_.rows());
       for (Index i = 0; i < fk_points_.rows(); ++i) {
-        pd[i] = options_.wave->evaluate(fk_points_.row(i).transpose(), state.t).dynamic_pressure;
+        pd[i] = options_.wave->evaluate(earth(fk_points_.row(i).transpose(), state.t), state.t).dynamic_pressure;
       }
       out.froude_krylov = -fk_weights_.transpose() * pd;
     }
@@ -245,6 +289,12 @@ ForceBreakdown PotentialForceModel::evaluate(const BodyState& state) const {
     // ∂φ∞_D/∂t = P A⁻¹ (−∂u_I/∂t·n): the impulsive diffraction pressure, exact in time.
     const Eigen::VectorXd dphi = -solver_->impulsive_potential(incident_normal_acceleration(state.t));
     out.diffraction_impulsive = options_.rho * weights_.transpose() * dphi;
+  }
+  if (speed_ != 0.0) {
+    // −ρ U ∬ ∂φ∞/∂x n dS for the whole body condition (steady, radiation B∞ ẋ, m-terms,
+    // diffraction), and the m-term rate's impulsive dφ/dt.
+    out.forward_speed = speed_impulsive_force(normal_velocity(state)) +
+                        options_.rho * weights_.transpose() * solver_->impulsive_potential(m_term_rate(state));
   }
   out.memory = memory_force(state.t);
   return out;

@@ -47,8 +47,7 @@ Prepared prepare(const SimulationSetup& s) {
   SEAKEEP_VERIFY(std::isfinite(s.dt) && s.dt > 0.0, "simulation: time step dt = {} s must be positive", s.dt);
   SEAKEEP_VERIFY(std::isfinite(s.duration) && s.duration >= s.dt,
                  "simulation: duration {} s must be at least one time step (dt = {} s)", s.duration, s.dt);
-  SEAKEEP_VERIFY(s.speed == 0.0,
-                 "simulation: speed {} m/s: only zero speed is available until the BEM has forward speed", s.speed);
+  SEAKEEP_VERIFY(std::isfinite(s.speed), "simulation: forward speed {} m/s must be finite", s.speed);
   SEAKEEP_VERIFY(s.level == forces::Level::linear || s.level == forces::Level::froude_krylov,
                  "simulation: level {} ({}) is not implemented yet: levels 1 (linear) and 2 (froude_krylov) are",
                  static_cast<int>(s.level), forces::to_string(s.level));
@@ -98,6 +97,9 @@ Prepared prepare(const SimulationSetup& s) {
   o.fk_mesh = s.fk_mesh;
   o.fk_subdivision = s.fk_subdivision;
   o.memory_budget_bytes = s.memory_budget_bytes;
+  o.speed = s.speed;
+  o.steady_disturbance = s.steady_disturbance;
+  o.m_terms = s.m_terms;
 
   Prepared p;
   p.ends = hull_ends(mean);
@@ -106,7 +108,7 @@ Prepared prepare(const SimulationSetup& s) {
   if (s.wave && s.level == forces::Level::linear) {
     for (const HullEnd& end : p.ends) {
       for (int n = 0; n <= steps; ++n) {
-        const double eta = s.wave->elevation(end.x, 0.0, n * s.dt);
+        const double eta = s.wave->elevation(end.x + s.speed * n * s.dt, 0.0, n * s.dt);
         SEAKEEP_VERIFY(eta >= -end.depth,
                        "level 1: the incident wave leaves the {} dry: elevation {:.4g} m at x = {:.4g} m, t = {:.4g} s "
                        "is below the keel there ({:.4g} m); level 1 is linear about the mean hull: use a smaller wave "
@@ -190,7 +192,7 @@ SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on
       for (const HullEnd& end : p.ends) {
         const double x_rel = end.x - cog.x();
         const double z_body = sample.displacement[2] - x_rel * sample.displacement[4];
-        const double relative = setup.wave->elevation(end.x, 0.0, t) - z_body;
+        const double relative = setup.wave->elevation(end.x + setup.speed * t, 0.0, t) - z_body;
         SEAKEEP_VERIFY(relative >= -end.depth,
                        "level 1: at t = {:.4g} s the {} is out of the water: relative elevation {:.4g} m below the "
                        "mean waterline exceeds the keel depth {:.4g} m there; level 1 is linear about the mean hull: "

@@ -56,9 +56,16 @@ struct ForceBreakdown {
   Vec6 hydrostatic = Vec6::Zero();
   /// Diffraction, impulsive part: −ρ ∬ ∂φ∞_D/∂t n dS with ∂φ∞_D/∂t = −P A⁻¹ (∂u_I/∂t · n), exact.
   Vec6 diffraction_impulsive = Vec6::Zero();
-  /// Radiation + diffraction memory part: ρ ∬ ∂φ_mem/∂t n dS (backward difference in time).
+  /// Radiation + diffraction memory part: ρ ∬ ∂φ_mem/∂t n dS (backward difference in time), and at
+  /// forward speed U also −ρ U ∬ ∂φ_mem/∂x n dS.
   Vec6 memory = Vec6::Zero();
-  [[nodiscard]] Vec6 total() const { return froude_krylov + hydrostatic + diffraction_impulsive + memory; }
+  /// Forward speed, impulsive part: −ρ U ∬ ∂φ∞/∂x n dS of the whole body condition (the steady
+  /// translation, B∞ ẋ, the m-terms and diffraction) plus the m-term rate's ρ ∬ P A⁻¹ U(θ̇ n_z −
+  /// ψ̇ n_y) n dS; its memory part is in `memory`. Zero at U = 0.
+  Vec6 forward_speed = Vec6::Zero();
+  [[nodiscard]] Vec6 total() const {
+    return froude_krylov + hydrostatic + diffraction_impulsive + memory + forward_speed;
+  }
 };
 
 /// The disturbance potential φ on the BEM panels at the last accepted step (earth frame, mean

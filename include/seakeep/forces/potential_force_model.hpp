@@ -38,6 +38,22 @@ struct PotentialModelOptions {
   /// linearly from t_{M−1}, t_M, 2 quadratically from t_{M−2}..t_M (investigation switch; see
   /// memory_force()).
   int memory_extrapolation = 2;
+  /// Forward speed U [m/s] along +x (METHOD.md §1–2): the mesh and G translate with the ship,
+  /// x = x* + U t in the earth frame, and every incident-wave quantity is taken at the earth
+  /// position of the point. 0 (default): the zero-speed model, bit for bit.
+  double speed = 0.0;
+  /// At speed: include the steady translation U n_x in the body condition (the paper's steady
+  /// disturbance: wave resistance, sinkage and trim forces and the steady wave at the bow). The
+  /// ship is started impulsively at t = 0 (the cached history needs a constant U), so the steady
+  /// flow carries a start-up transient at ω ≈ g/(4U) that decays with time.
+  bool steady_disturbance = true;
+  /// At speed: the Neumann–Kelvin m-terms of the uniform stream, U e_x·(Θ × n) = U (θ n_z − ψ n_y)
+  /// in the body condition: the steady translation seen by the rotated hull (Ogilvie & Tuck 1969;
+  /// King, Beck & Magee 1988).
+  bool m_terms = true;
+  /// At speed: the waterline line integral of eq. (12) (bem::HistoryOptions::waterline_integral;
+  /// an investigation switch).
+  bool waterline_integral = true;
 };
 
 /// Levels 1 and 2 through one class: φ = φ∞ + φ_mem on the mean wetted hull (bem::TransientSolver),
@@ -46,6 +62,15 @@ struct PotentialModelOptions {
 ///   −A∞ dV/dt (left-hand side) − ρ W P A⁻¹ (∂u_I/∂t·n) (exact) + ρ W ∂φ_mem/∂t,
 /// W the area-weighted generalised normals, ∂φ_mem/∂t by the second-order backward difference of
 /// the accepted steps and extrapolated quadratically to stage times inside a step.
+///
+/// Forward speed U (options.speed; Singh & Sen 2007 §2, earth-fixed frame, Neumann–Kelvin
+/// linearisation about the uniform stream): the panels move with the ship, so the body condition
+/// is v_n = U n_x (steady) + U (θ n_z − ψ n_y) (m-terms) + V·n − u_I(x* + U t, t)·n, and the
+/// earth-frame ∂φ/∂t at a panel is dφ/dt − U ∂φ/∂x (METHOD.md §5, eq. 20), dφ/dt following the
+/// panel. The force gains −ρ U W ∂φ/∂x: its impulsive part D_x A⁻¹ v_n exactly at every stage (the
+/// B∞ ẋ term of radiation, the steady and diffraction parts), its memory part from the history
+/// like ∂φ_mem/∂t. The impulsive part of dφ/dt also takes the m-term rate U (θ̇ n_z − ψ̇ n_y), and
+/// the diffraction term the rate of u_I·n following the panel, ∂u_I/∂t + U ∂u_I/∂x.
 class PotentialForceModel final : public ForceModel {
  public:
   explicit PotentialForceModel(const PotentialModelOptions& options);
@@ -79,10 +104,19 @@ class PotentialForceModel final : public ForceModel {
   [[nodiscard]] Vec6 memory_force(double t) const;
   [[nodiscard]] Eigen::VectorXd normal_velocity(const BodyState& state) const;
   [[nodiscard]] Eigen::VectorXd incident_normal_acceleration(double t) const;
+  /// Earth-frame position of a hull-frame (ship-frame) point at time t: x* + U t e_x.
+  [[nodiscard]] Vec3 earth(const Vec3& x, double t) const { return Vec3(x.x() + speed_ * t, x.y(), x.z()); }
+  /// The rates of the body condition that are known from the state (m-term rate) at speed.
+  [[nodiscard]] Eigen::VectorXd m_term_rate(const BodyState& state) const;
+  /// −ρ U Wᵀ D_x A⁻¹ v_n: the impulsive part of the −U ∂φ/∂x force for a body condition v_n.
+  [[nodiscard]] Vec6 speed_impulsive_force(const Eigen::VectorXd& vn) const;
 
   Level level_;
   PotentialModelOptions options_;
   double dt_;
+  double speed_ = 0.0;
+  Eigen::VectorXd steady_vn_;   ///< U n_x (zero vector at U = 0 or without the steady disturbance)
+  Eigen::MatrixXd m_modes_;     ///< N × 6: body condition per unit displacement, U (θ n_z − ψ n_y)
   geometry::PanelMesh wetted_;
   geometry::Hydrostatics hydrostatics_;
   std::unique_ptr<bem::TransientSolver> solver_;

@@ -37,7 +37,13 @@ struct SimulationSetup {
   std::optional<Mat3> inertia;
   /// Radii of gyration (k_xx, k_yy, k_zz) [m]; default (0.35 B, 0.25 L, 0.25 L) (forces::default_mass_properties).
   std::optional<Vec3> radii_of_gyration;
-  double speed = 0.0;                          ///< forward speed U [m/s]; only 0 until the BEM has speed
+  /// Forward speed U [m/s] along +x: the hull frame advances with the ship (x = x* + U t in the
+  /// earth frame of the wave); the displacements are about the advancing mean position.
+  double speed = 0.0;
+  /// At speed: the steady disturbance of the translation (forces::PotentialModelOptions).
+  bool steady_disturbance = true;
+  /// At speed: the Neumann–Kelvin m-terms (forces::PotentialModelOptions).
+  bool m_terms = true;
   /// Incident wave; null: calm water (free decay from initial_displacement / initial_velocity).
   std::shared_ptr<const waves::IncidentWave> wave;
   forces::Level level = forces::Level::linear;
@@ -95,8 +101,8 @@ struct SimulationResult {
 using SampleCallback = std::function<void(const TimeSample&)>;
 
 /// Checks the setup and derives what the run needs, without running it (throws ParameterError
-/// naming the value: Δt ≤ 0 or beyond the integrator's stability bound, duration, speed ≠ 0,
-/// levels 3–4, a level-1 wave deeper than the keel at the bow or stern, ...).
+/// naming the value: Δt ≤ 0 or beyond the integrator's stability bound, duration, a speed that is
+/// not finite, levels 3–4, a level-1 wave deeper than the keel at the bow or stern, ...).
 SimulationInfo check_setup(const SimulationSetup& setup);
 
 /// Runs the simulation; calls `on_sample` for t = 0 and after every step.
