@@ -127,6 +127,10 @@ DiffractionRecord diffraction_run(const geometry::PanelMesh& wetted, const Diffr
                  "diffraction: duration {} s ends before the wave packet (focused at t0 = {:.4g} s) has passed; "
                  "use at least {:.4g} s plus the time the scattered waves take to leave (tens of sqrt(l/g))",
                  options.duration, t0, end_needed);
+  SEAKEEP_VERIFY(packet_top * wp * options.dt <= pi,
+                 "diffraction: time step {} s is too coarse for the packet: its components reach {:.4g} rad/s, which "
+                 "needs dt <= {:.4g} s (below the Nyquist limit)",
+                 options.dt, packet_top * wp, pi / (packet_top * wp));
   const int steps = static_cast<int>(std::lround(options.duration / options.dt));
 
   HistoryOptions history;

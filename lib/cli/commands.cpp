@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "commands.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -12,6 +14,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <seakeep/bem/excitation.hpp>
 #include <seakeep/bem/radiation.hpp>
 #include <seakeep/core/error.hpp>
 #include <seakeep/core/progress.hpp>
@@ -19,6 +22,7 @@
 #include <seakeep/geometry/hydrostatics.hpp>
 #include <seakeep/geometry/clip.hpp>
 #include <seakeep/geometry/mesh_io.hpp>
+#include <seakeep/io/wamit.hpp>
 
 #include "green_eval.hpp"
 #include "hull_input.hpp"
@@ -214,6 +218,8 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
 
 int run_radiation(const RadiationArgs& args, std::ostream& out) {
   const std::vector<double> omega = parse_list(args.omega, "--omega");
+  SEAKEEP_VERIFY(args.wamit.empty() || (std::isfinite(args.wamit_length) && args.wamit_length > 0.0),
+                 "--wamit-ulen {}: must be a positive length in metres", args.wamit_length);
   SEAKEEP_VERIFY(args.speed == 0.0,
                  "--speed {}: forward speed is not implemented yet in the radiation solver (zero speed only)", args.speed);
   HullInput input = parse_hull(args.hull, data_directory());
@@ -242,6 +248,101 @@ int run_radiation(const RadiationArgs& args, std::ostream& out) {
         fmt::print(out, "{:.15g},{},{},{:.15g},{:.15g}\n", omega[k], i + 1, j + 1, fc.added_mass[k](i, j), fc.damping[k](i, j));
       }
     }
+  }
+  if (!args.wamit.empty()) {
+    io::WamitRadiation w;
+    w.omega = omega;
+    w.added_mass = fc.added_mass;
+    w.damping = fc.damping;
+    w.added_mass_zero = bem::zero_frequency_added_mass(irf);
+    w.added_mass_infinite = irf.added_mass_infinite;
+    io::write_wamit_1(args.wamit + ".1", w, {args.rho, args.g, args.wamit_length});
+  }
+  return 0;
+}
+
+namespace {
+
+/// The mean wetted mesh of a hull argument, and the time scale √(ℓ/g), ℓ = √(A_WP/π).
+struct WettedHull {
+  PanelMesh mesh;
+  double tau = 0.0;
+};
+
+WettedHull wetted_hull(const std::string& hull, int panels, double g) {
+  HullInput input = parse_hull(hull, data_directory());
+  WettedHull w;
+  if (input.is_mesh()) {
+    w.mesh = clip_below(input.mesh, calm_water(), Pose{});
+  } else {
+    w.mesh = panelise_wetted(*input.surface, options_for_panel_count(*input.surface, panels > 0 ? panels : 400));
+  }
+  const Hydrostatics h = compute_hydrostatics(w.mesh);
+  w.tau = std::sqrt(std::sqrt(std::max(h.waterplane_area, 1e-6) / pi) / g);
+  return w;
+}
+
+}  // namespace
+
+double packet_peak_for(const std::vector<double>& omega) {
+  SEAKEEP_VERIFY(!omega.empty(), "--omega: no frequency given");
+  const double lo = *std::min_element(omega.begin(), omega.end());
+  const double hi = *std::max_element(omega.begin(), omega.end());
+  const double ratio = hi / lo;
+  // One packet is ≥ 10 % of its peak over 0.2 ≤ ω/ω_p ≤ 2.2; leave a margin.
+  constexpr double max_ratio = 10.0;
+  if (ratio > max_ratio) {
+    throw ParameterError(fmt::format(
+        "--omega spans {} to {} rad/s, a ratio of {:.3g}; one wave packet covers at most {}:1 with accuracy: "
+        "split the list into runs of at most that span",
+        lo, hi, ratio, max_ratio));
+  }
+  // a(ν) = ν² e^{1−ν²} equal at ν_lo and r ν_lo: ν_lo² (r² − 1) = 2 ln r.
+  const double nu_lo = ratio > 1.0 + 1e-9 ? std::sqrt(2.0 * std::log(ratio) / (ratio * ratio - 1.0)) : 1.0;
+  return lo / nu_lo;
+}
+
+int run_excitation(const ExcitationArgs& args, std::ostream& out) {
+  const std::vector<double> omega = parse_list(args.omega, "--omega");
+  SEAKEEP_VERIFY(std::isfinite(args.heading), "--heading {}: must be a finite angle in degrees", args.heading);
+  SEAKEEP_VERIFY(std::isfinite(args.rho) && args.rho > 0, "--rho must be a positive density in kg/m³, got {}", args.rho);
+  SEAKEEP_VERIFY(std::isfinite(args.g) && args.g > 0, "--g must be positive (m/s²), got {}", args.g);
+  SEAKEEP_VERIFY(args.dt >= 0.0 && std::isfinite(args.dt), "--dt {}: must be a positive time step in seconds", args.dt);
+  SEAKEEP_VERIFY(args.duration >= 0.0 && std::isfinite(args.duration), "--duration {}: must be positive (seconds)",
+                 args.duration);
+  SEAKEEP_VERIFY(args.wamit.empty() || (std::isfinite(args.wamit_length) && args.wamit_length > 0.0),
+                 "--wamit-ulen {}: must be a positive length in metres", args.wamit_length);
+  const double peak = packet_peak_for(omega);
+  const WettedHull hull = wetted_hull(args.hull, args.panels, args.g);
+  bem::DiffractionOptions opt;
+  opt.dt = args.dt > 0.0 ? args.dt : 0.1 * hull.tau;
+  const double top = *std::max_element(omega.begin(), omega.end());
+  SEAKEEP_VERIFY(top * opt.dt <= 0.5,
+                 "--dt {} s is too coarse for --omega up to {} rad/s: use at most {:.4g} s (about 12 steps a period)",
+                 opt.dt, top, 0.5 / top);
+  opt.heading_deg = args.heading;
+  opt.peak_frequency = peak;
+  opt.g = args.g;
+  opt.rho = args.rho;
+  const double t0 = bem::packet_focus_time(hull.mesh, args.heading, peak, args.g);
+  opt.duration = args.duration > 0.0 ? args.duration : bem::packet_passage_end(t0, peak) + 40.0 * hull.tau;
+  if (args.progress) opt.progress = stderr_progress_reporter();
+  const bem::DiffractionRecord record = bem::diffraction_run(hull.mesh, opt);
+  const bem::ExcitationCoefficients x = bem::excitation_from_diffraction(record, omega);
+  out << "omega,heading_deg,mode,re,im,abs,phase_deg\n";
+  for (std::size_t k = 0; k < omega.size(); ++k) {
+    for (int j = 0; j < 6; ++j) {
+      const std::complex<double> v = x.total[k](j);
+      fmt::print(out, "{:.15g},{:.15g},{},{:.15g},{:.15g},{:.15g},{:.15g}\n", omega[k], args.heading, j + 1, v.real(),
+                 v.imag(), std::abs(v), std::arg(v) * 180.0 / pi);
+    }
+  }
+  if (!args.wamit.empty()) {
+    io::WamitExcitation w;
+    w.omega = omega;
+    w.heading_deg = {args.heading};
+    w.force.emplace_back(x.total.begin(), x.total.end());
+    io::write_wamit_3(args.wamit + ".3", w, {args.rho, args.g, args.wamit_length});
   }
   return 0;
 }
@@ -283,6 +384,26 @@ int run(int argc, char** argv) {
   radiation->add_option("--duration", rs.duration, "impulse-response length [s] (default 40 sqrt(l/g))");
   radiation->add_option("--rho", rs.rho, "water density [kg/m3] (default 1025)");
   radiation->add_option("--g", rs.g, "gravitational acceleration [m/s2] (default 9.81)");
+  radiation->add_option("--wamit", rs.wamit, "also write WAMIT's PREFIX.1 (nondimensional; PER = -1 and 0: A(0), A-infinity)");
+  radiation->add_option("--wamit-ulen", rs.wamit_length, "WAMIT length scale ULEN [m] (default 1)");
+
+  ExcitationArgs xs;
+  auto* excitation = app.add_subcommand(
+      "excitation", "wave excitation force X(w) per unit amplitude from a time-domain diffraction run (zero speed, "
+                    "transient wave packet); CSV omega,heading_deg,mode,re,im,abs,phase_deg, F = Re(X A e^(iwt)) for "
+                    "the crest Re(A e^(iwt)) at the origin, moments about the hull-frame origin");
+  excitation->add_option("HULL", xs.hull, hull_help)->required();
+  excitation->add_option("--omega", xs.omega, "comma-separated frequencies [rad/s], spanning at most 10:1")->required();
+  excitation->add_option("--heading", xs.heading,
+                         "wave heading [deg]: the direction the waves travel to, from +x towards +y (180: head seas)")
+      ->required();
+  excitation->add_option("--panels", xs.panels, "approximate number of wetted panels (default 400)");
+  excitation->add_option("--dt", xs.dt, "time step [s] (default 0.1 sqrt(l/g), l = sqrt(A_WP/pi))");
+  excitation->add_option("--duration", xs.duration, "record length [s] (default: the packet's passage + 40 sqrt(l/g))");
+  excitation->add_option("--rho", xs.rho, "water density [kg/m3] (default 1025)");
+  excitation->add_option("--g", xs.g, "gravitational acceleration [m/s2] (default 9.81)");
+  excitation->add_option("--wamit", xs.wamit, "also write WAMIT's PREFIX.3 (nondimensional excitation)");
+  excitation->add_option("--wamit-ulen", xs.wamit_length, "WAMIT length scale ULEN [m] (default 1)");
 
 #if SEAKEEP_CLI_HAS_RUN
   RunArgs run_args;
@@ -314,6 +435,7 @@ int run(int argc, char** argv) {
     if (*hydro) return run_hydrostatics(hs, std::cout);
     if (*mesh) return run_mesh(ms, std::cout);
     if (*radiation) return run_radiation(rs, std::cout);
+    if (*excitation) return run_excitation(xs, std::cout);
 #if SEAKEEP_CLI_HAS_RUN
     if (*run_cmd) return run_case(run_args, std::cerr);
 #endif

@@ -53,10 +53,35 @@ struct RadiationArgs {
   double rho = 1025.0;
   double g = 9.81;
   bool progress = true;
+  std::string wamit;          ///< non-empty: also write WAMIT PREFIX.1
+  double wamit_length = 1.0;  ///< WAMIT's ULEN [m]
 };
 
 /// Runs `seakeep radiation`: CSV omega,i,j,added_mass,damping for every i, j = 1..6.
 int run_radiation(const RadiationArgs& args, std::ostream& out);
+
+/// Options of `seakeep excitation`.
+struct ExcitationArgs {
+  std::string hull;
+  std::string omega;         ///< comma-separated list [rad/s]
+  double heading = 0.0;      ///< wave heading β [deg], the direction the waves travel to (180: head seas)
+  int panels = 0;            ///< 0: 400
+  double dt = 0.0;           ///< 0: 0.1 √(ℓ/g), ℓ = √(A_WP/π)
+  double duration = 0.0;     ///< 0: the packet's passage + 40 √(ℓ/g)
+  double rho = 1025.0;
+  double g = 9.81;
+  bool progress = true;
+  std::string wamit;          ///< non-empty: also write WAMIT PREFIX.3
+  double wamit_length = 1.0;  ///< WAMIT's ULEN [m]
+};
+
+/// Runs `seakeep excitation`: CSV omega,heading_deg,mode,re,im,abs,phase_deg (per unit wave
+/// amplitude, X = |X| e^{i phase}, F = Re(X A e^{iωt}) for the crest Re(A e^{iωt}) at the origin).
+int run_excitation(const ExcitationArgs& args, std::ostream& out);
+
+/// The packet peak ω_p for a list of frequencies: the relative packet amplitude is equal at the
+/// lowest and the highest; a ParameterError when the list spans more than one packet can cover.
+double packet_peak_for(const std::vector<double>& omega);
 
 /// Parses a comma-separated list of positive numbers, naming the bad item.
 std::vector<double> parse_list(const std::string& text, const std::string& option);

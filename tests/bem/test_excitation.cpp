@@ -278,6 +278,10 @@ TEST_CASE("Diffraction input errors come before any work", "[bem][excitation]") 
     opt.dt = 0.0;
     CHECK_THROWS_WITH(bem::diffraction_run(mesh, opt), Catch::Contains("dt = 0 s must be positive"));
   }
+  SECTION("time step too coarse for the packet") {
+    opt.dt = 0.4;
+    CHECK_THROWS_WITH(bem::diffraction_run(mesh, opt), Catch::Contains("too coarse for the packet"));
+  }
   SECTION("packet") {
     opt.peak_frequency = -1.0;
     CHECK_THROWS_WITH(bem::diffraction_run(mesh, opt), Catch::Contains("peak frequency -1 rad/s"));
