@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: Apache-2.0
+// Determinism (issue 8): the same case and seed give a bit-identical timeseries.csv run to run;
+// 1 and 2 OpenMP threads agree to 1e-12 relative at full precision (in process, omp_set_num_threads)
+// and to the CSV's 10 printed digits through `seakeep run` (OMP_NUM_THREADS).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <omp.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include <seakeep/core/constants.hpp>
+#include <seakeep/geometry/hulls.hpp>
+#include <seakeep/motion/simulation.hpp>
+#include <seakeep/waves/irregular_sea.hpp>
+#include <seakeep/waves/spectrum.hpp>
+
+namespace fs = std::filesystem;
+using namespace seakeep;
+
+namespace {
+
+const std::string source_dir = fs::path(SEAKEEP_DATA_DIR).parent_path().string();
+
+// An irregular sea with a seed (the seed decides the phases), shortened and coarsened for speed:
+// the Wigley in an ITTC sea (examples/cases/fig16), 16 × 4 panels per side, 40 steps, at zero
+// speed (the run refuses forward speed until the BEM has it).
+const std::vector<std::string> small_irregular = {"time.duration=4.0", "hull.panels_length=16",
+                                                  "hull.panels_girth=4", "wave.components=40", "speed.froude=0"};
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("seakeep_determinism_" + std::to_string(getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// Runs `seakeep run` on examples/cases/<case_name> with the overrides; returns the exit status.
+int run_cli(const std::string& case_name, const std::vector<std::string>& overrides, const fs::path& out,
+            int threads) {
+  fs::create_directories(out);
+  std::string command = "OMP_NUM_THREADS=" + std::to_string(threads) + " \"" + SEAKEEP_CLI_EXE + "\" run \"" +
+                        source_dir + "/examples/cases/" + case_name + "\"";
+  for (const auto& o : overrides) command += " --set " + o;
+  command += " --out \"" + out.string() + "\" 2> \"" + (out / "stderr.txt").string() + "\"";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// The numbers of a CSV file with one header line, row by row.
+std::vector<std::vector<double>> csv_values(const std::string& text) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// The in-process twin of the small irregular case (Wigley at rest in an ITTC sea), full precision.
+std::vector<motion::TimeSample> simulate_small(int threads) {
+  omp_set_num_threads(threads);
+  motion::SimulationSetup s;
+  s.hull = std::make_shared<geometry::WigleyHull>();
+  waves::IrregularSeaOptions sea;
+  sea.components = 40;
+  sea.seed = 2007;
+  sea.wave.heading = pi;
+  const auto spectrum = waves::make_spectrum("ittc", {5.0, 8.0, 3.3});
+  s.wave = std::make_shared<waves::IrregularSea>(*spectrum, sea);
+  s.dt = 0.1;
+  s.duration = 4.0;
+  s.wetted_mesh = {16, 4};
+  s.fk_mesh = {16, 8};
+  std::vector<motion::TimeSample> samples;
+  motion::simulate(s, [&](const motion::TimeSample& t) {
+    motion::TimeSample copy = t;
+    copy.panel_potential = nullptr;
+    samples.push_back(copy);
+  });
+  omp_set_num_threads(omp_get_num_procs());
+  return samples;
+}
+
+/// Largest |a − b| / scale over a channel, scale = the channel's largest |value| (so a channel that
+/// crosses zero is judged against its own size, not against its smallest values).
+double channel_mismatch(const std::vector<double>& a, const std::vector<double>& b) {
+  double scale = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) scale = std::max({scale, std::abs(a[i]), std::abs(b[i])});
+  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  return scale > 0.0 ? worst / scale : worst;
+}
+
+}  // namespace
+
+TEST_CASE("seakeep run: the same case and seed give a bit-identical timeseries.csv", "[cli][determinism]") {
+  const fs::path a = scratch("repeat_a"), b = scratch("repeat_b"), c = scratch("other_seed");
+  const std::string case_name = "fig16_wigley_fn030_ittc_hs5_t8.toml";
+  REQUIRE(run_cli(case_name, small_irregular, a, 2) == 0);
+  REQUIRE(run_cli(case_name, small_irregular, b, 2) == 0);
+  const std::string first = slurp(a / "timeseries.csv"), second = slurp(b / "timeseries.csv");
+  REQUIRE(csv_values(first).size() == 41);  // t = 0, 0.1, ..., 4.0
+  CHECK(first == second);
+  CHECK(slurp(a / "summary.json").size() > 0);
+  // The seed is what decides the sea: another seed gives another series.
+  auto other = small_irregular;
+  other.push_back("wave.seed=2008");
+  REQUIRE(run_cli(case_name, other, c, 2) == 0);
+  CHECK(slurp(c / "timeseries.csv") != first);
+}
+
+TEST_CASE("seakeep run: 1 and 2 OpenMP threads give the same timeseries.csv to its printed digits",
+          "[cli][determinism]") {
+  const fs::path one = scratch("threads_1"), two = scratch("threads_2");
+  const std::string case_name = "fig16_wigley_fn030_ittc_hs5_t8.toml";
+  REQUIRE(run_cli(case_name, small_irregular, one, 1) == 0);
+  REQUIRE(run_cli(case_name, small_irregular, two, 2) == 0);
+  const auto x = csv_values(slurp(one / "timeseries.csv")), y = csv_values(slurp(two / "timeseries.csv"));
+  REQUIRE(x.size() == 41);
+  REQUIRE(y.size() == x.size());
+  // The CSV carries 10 significant digits: values 1e-12 apart print the same except across a
+  // rounding boundary of the 10th digit, so allow one unit there.
+  for (std::size_t r = 0; r < x.size(); ++r) {
+    REQUIRE(x[r].size() == y[r].size());
+    for (std::size_t k = 0; k < x[r].size(); ++k) {
+      INFO("row " << r << " column " << k);
+      CHECK(std::abs(x[r][k] - y[r][k]) <= 1.01e-9 * std::max(std::abs(x[r][k]), std::abs(y[r][k])));
+    }
+  }
+}
+
+TEST_CASE("simulate: 1 and 2 OpenMP threads agree to 1e-12 relative at full precision", "[cli][determinism]") {
+  {
+    const auto serial = simulate_small(1);
+    const auto parallel = simulate_small(2);
+    REQUIRE(serial.size() == 41);
+    REQUIRE(parallel.size() == serial.size());
+    bool moved = false;
+    for (int dof : {2, 4}) {  // heave and pitch, the free DOFs
+      std::vector<double> a, b, va, vb, fa, fb;
+      for (std::size_t i = 0; i < serial.size(); ++i) {
+        a.push_back(serial[i].displacement[dof]);
+        b.push_back(parallel[i].displacement[dof]);
+        va.push_back(serial[i].velocity[dof]);
+        vb.push_back(parallel[i].velocity[dof]);
+        fa.push_back(serial[i].acceleration[dof]);
+        fb.push_back(parallel[i].acceleration[dof]);
+      }
+      moved = moved || *std::max_element(a.begin(), a.end()) > 0.0;
+      INFO("dof " << dof);
+      CHECK(channel_mismatch(a, b) <= 1e-12);
+      CHECK(channel_mismatch(va, vb) <= 1e-12);
+      CHECK(channel_mismatch(fa, fb) <= 1e-12);
+    }
+    CHECK(moved);  // the sea does excite the hull, so the comparison is not of zeros
+  }
+}
+
+// Limits (issue 8): a run whose convolution history does not fit the memory budget is refused
+// before any work, with the numbers. There is no case key for the budget (the run uses
+// SimulationSetup's default, 4 GiB), so the case asks for more than that: fig06 (Wigley, 30 × 8
+// panels per side, 480 in all) at rest for 2000 s at dt 0.1 s: 20000 steps, about 70 GB.
+TEST_CASE("seakeep run refuses a convolution history over the memory budget before it starts",
+          "[cli][limits]") {
+  const fs::path out = scratch("over_budget");
+  const auto start = std::chrono::steady_clock::now();
+  const int status = run_cli("fig06_wigley_fn020_wl12_ka008.toml", {"time.duration=2000", "speed.froude=0", "hull.panels_length=30", "hull.panels_girth=8"}, out / "run", 2);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string err = slurp(out / "run" / "stderr.txt");
+  INFO(err);
+  CHECK(status == 2);  // a seakeep::Error, not a crash or the OOM killer
+  CHECK(err.find("convolution history") != std::string::npos);
+  CHECK(err.find("480 panels") != std::string::npos);
+  CHECK(err.find("steps need") != std::string::npos);
+  CHECK(err.find("budget of 4096.0 MiB") != std::string::npos);
+  CHECK_FALSE(fs::exists(out / "run" / "timeseries.csv"));  // refused before the run wrote anything
+  CHECK(seconds < 60.0);  // the check comes before the O(N²) assembly and the time loop
+}
