@@ -69,7 +69,8 @@ double exact_fk_heave(double a, double k) {
 
 /// The two independent paths to X(ω) for the hemisphere, on one 144-panel mesh: the diffraction
 /// run (wave packet, heading 0) and the radiation impulse response of surge and heave with its
-/// potentials recorded (Haskind), both at Δt √(g/a) = 0.2; records of 40 and 30 √(a/g).
+/// potentials recorded (Haskind), both at Δt √(g/a) = 0.25; records of 40 and 30 √(a/g).
+/// (Δt √(g/a) = 0.2 changes the agreement below by less than 0.1 % of the peak.)
 struct HemisphereExcitation {
   std::vector<double> ka;
   std::vector<double> omega;
@@ -85,14 +86,14 @@ HemisphereExcitation hemisphere_excitation(bool lid, double ka_max) {
   const auto mesh = geometry::panelise_wetted(geometry::Hemisphere(a), {12, 6});
   const auto start = std::chrono::steady_clock::now();
   bem::DiffractionOptions dopt;
-  dopt.dt = 0.2 * tau;
+  dopt.dt = 0.25 * tau;
   dopt.peak_frequency = 0.75 / tau;  // packet ≥ 13 % of its peak over 0.1 ≤ ka ≤ 2.5
   dopt.duration = 40.0 * tau;        // t0 = 11.3 √(a/g); the packet has passed by 22.7
   dopt.heading_deg = 0.0;
   dopt.lid.enabled = lid;
   const bem::DiffractionRecord record = bem::diffraction_run(mesh, dopt);
   bem::RadiationOptions ropt;
-  ropt.dt = 0.2 * tau;
+  ropt.dt = 0.25 * tau;
   ropt.duration = 30.0 * tau;
   ropt.modes = {true, false, true, false, false, false};
   ropt.record_potentials = true;
@@ -213,8 +214,8 @@ TEST_CASE("Hemisphere excitation from diffraction agrees with Haskind over 0.1 <
   // 3 % of the curve's peak, heave and surge, complex values (phase included). Both paths carry
   // the interior lid (rankine_system.hpp, LidOptions): without it the hemisphere's first irregular
   // frequency (ka ≈ 2.6 on 144 panels) rings in both runs, differently: measured without the lid,
-  // heave agrees within 1.3 % up to ka 2.2 (test below) but by 2.3, 3.5, 4.5 % at ka 2.3, 2.4,
-  // 2.5; surge within 0.7 % everywhere. Measured with the lid: heave 0.65 %, surge 0.72 %.
+  // heave agrees within 1.4 % up to ka 2.2 (test below) but by 2.3, 3.5, 4.5 % at ka 2.3, 2.4,
+  // 2.5; surge within 0.7 % everywhere. Measured with the lid: heave 0.73 %, surge 0.83 %.
   const auto h = hemisphere_excitation(true, 2.5);
   const double heave = haskind_disagreement(h, 2);
   const double surge = haskind_disagreement(h, 0);
@@ -232,11 +233,12 @@ TEST_CASE("Hemisphere heave: diffraction agrees with Haskind up to ka 2.2, and B
   // The far-field energy relation of an axisymmetric body in deep water (Newman 1977, §6.19:
   // B_jj = k/(8πρg c_g) ∫|X_j(β)|² dβ, c_g = g/2ω), with B33 from the radiation impulse response
   // and X3 from the diffraction run: two solutions that share only the mesh. Tolerance 6 % of
-  // Hulme's B33 peak (0.341 ρω 2/3 πa³) over 0.1 ≤ ka ≤ 2.2, measured 5.1 % (ka 2.1): the
+  // Hulme's B33 peak (0.341 ρω 2/3 πa³) over 0.1 ≤ ka ≤ 2.2, measured 4.9 % (ka 2.1): the
   // impulse-response B33 ripples about the smooth energy curve with the period 2π/T of its
   // 30 √(a/g) record, the leak of the interior mode's ring (test_irregular_frequency.cpp). The
   // energy-derived B33 itself against Hulme (1982): within 4 % of the peak at his ka ≤ 2.0
-  // (measured 3.3 %, |X3| about 1.5 % low on 144 panels).
+  // (measured 3.2 %, |X3| about 1.5 % low on 144 panels). Diffraction against Haskind without
+  // the lid: heave 1.4 %, surge 0.4 % of the peak up to ka 2.2.
   const auto h = hemisphere_excitation(false, 2.2);
   const double heave = haskind_disagreement(h, 2);
   const double surge = haskind_disagreement(h, 0);
