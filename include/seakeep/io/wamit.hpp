@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-/// WAMIT numeric output files .1 (added mass and damping) and .3 (excitation), so that tools built
-/// on WAMIT's format — OpenFAST HydroDyn (PotMod = 1, PotFile = PREFIX), WEC-Sim's BEMIO,
-/// BEMRosetta — read seakeep results. Format and nondimensionalisation as in the WAMIT User
-/// Manual (v7.4, ch. 3 "Definition of quantities" and ch. 5 "Output files"), cross-checked against
-/// the readers in OpenFAST HydroDyn (modules/hydrodyn/src/WAMIT.f90) and BEMRosetta:
+/// WAMIT numeric output files .1 (added mass and damping) and .3 (excitation), so that tools that
+/// read WAMIT's numeric files — OpenFAST HydroDyn (PotMod = 1, PotFile = PREFIX; it also wants
+/// PREFIX.hst, not written here), BEMRosetta — read seakeep results. (WEC-Sim's BEMIO readWAMIT
+/// parses WAMIT's formatted .out file instead, which is not written.) Sources: the WAMIT User
+/// Manual v7.4, ch. 3 (outputs Re((U + iV) e^{iωt}) = W cos(ωt + δ), phases relative to the
+/// incident elevation Re(A e^{iωt}) at X = Y = 0, nondimensional in ρ, g, A, ω and ULEN), and
+/// the columns and scaling as the readers in OpenFAST HydroDyn (modules/hydrodyn/src/WAMIT.f90)
+/// and BEMRosetta (wamit.cpp) take them:
 ///
 ///   .1   PER  I  J  Ā_ij  B̄_ij        Ā = A/(ρ L^k),  B̄ = B/(ρ L^k ω)
 ///   .3   PER  BETA  I  Mod(X̄)  Pha(X̄)  Re(X̄)  Im(X̄)   X̄ = X/(ρ g A L^m)
