@@ -230,7 +230,8 @@ TEST_CASE("Hemisphere excitation from diffraction agrees with Haskind over 0.1 <
 
 TEST_CASE("Hemisphere heave: diffraction agrees with Haskind up to ka 2.2, and B33 = w^3 |X3|^2 / (2 rho g^3)",
           "[bem][excitation][validation]") {
-  // The far-field energy relation of an axisymmetric body in deep water (Newman 1977, Marine Hydrodynamics, ch. 6:
+  // The far-field energy relation of an axisymmetric body in deep water (Newman 1977, Marine
+  // Hydrodynamics, ch. 6:
   // B_jj = k/(8πρg c_g) ∫|X_j(β)|² dβ, c_g = g/2ω), with B33 from the radiation impulse response
   // and X3 from the diffraction run: two solutions that share only the mesh. Tolerance 6 % of
   // Hulme's B33 peak (0.341 ρω 2/3 πa³) over 0.1 ≤ ka ≤ 2.2, measured 4.9 % (ka 2.1): the

@@ -8,9 +8,9 @@
 ///    wave packet focused at the origin, force = Froude–Krylov (analytic per frequency on the mean
 ///    hull) + the diffraction force ρ ∬ ∂φ/∂t n dS, and X(ω) = F̂(ω)/η̂0(ω) with η0 the packet's
 ///    elevation at the origin: every ω in the packet's band from one run.
-/// 2. The Haskind relation (Newman 1977, Marine Hydrodynamics, ch. 6; Newman 1962, J. Ship Res. 6) from the
-///    radiation potentials of the impulse-response run (radiation.hpp, record_potentials):
-///    X_j = iωρ ∬ (φ_I n_j − φ_j ∂φ_I/∂n) dS, no diffraction solution needed.
+/// 2. The Haskind relation (Newman 1977, Marine Hydrodynamics, ch. 6; Newman 1962, J. Ship
+///    Res. 6) from the radiation potentials of the impulse-response run (radiation.hpp,
+///    record_potentials): X_j = iωρ ∬ (φ_I n_j − φ_j ∂φ_I/∂n) dS, no diffraction solution needed.
 ///
 /// Conventions (WAMIT's, so the .3 files need no conversion): time factor e^{iωt}; the incident
 /// wave of unit amplitude has the elevation η = Re(e^{iωt − ik(x cos β + y sin β)}), i.e.
