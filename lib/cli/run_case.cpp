@@ -271,6 +271,9 @@ int run_case(const RunArgs& args, std::ostream& log) {
   auto progress = std::make_shared<RunProgress>(args.progress && !args.quiet && isatty(STDERR_FILENO) == 1,
                                                 info.steps, c.duration);
   setup.progress = [progress](std::string_view, double fraction) { progress->update(fraction); };
+  if (!args.quiet) {
+    setup.notice = [](std::string_view message) { fmt::print(stderr, "seakeep: note: {}\n", message); };
+  }
   const Vec3 cog = info.mass_properties.cog;
   const Vec3 probe = c.probe ? *c.probe : Vec3(0.5 * p.length, 0.0, -p.draft);  // FP, keel
   const double probe_height = probe.z();

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -193,11 +196,15 @@ SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on
         const double x_rel = end.x - cog.x();
         const double z_body = sample.displacement[2] - x_rel * sample.displacement[4];
         const double relative = setup.wave->elevation(end.x + setup.speed * t, 0.0, t) - z_body;
-        SEAKEEP_VERIFY(relative >= -end.depth,
-                       "level 1: at t = {:.4g} s the {} is out of the water: relative elevation {:.4g} m below the "
-                       "mean waterline exceeds the keel depth {:.4g} m there; level 1 is linear about the mean hull: "
-                       "use a smaller wave or level 2",
-                       t, end.name, -relative, end.depth);
+        if (relative >= -end.depth) continue;
+        const std::string message = fmt::format(
+            "level 1: at t = {:.4g} s the {} is out of the water: relative elevation {:.4g} m below the mean "
+            "waterline exceeds the keel depth {:.4g} m there; level 1 stays linear about the mean hull (level 2 "
+            "integrates the incident and hydrostatic pressures over the instantaneous hull)",
+            t, end.name, -relative, end.depth);
+        if (setup.stop_on_emergence) throw ParameterError(message);
+        if (result.emerged_samples++ == 0 && setup.notice) setup.notice(message);
+        break;
       }
     }
     if (on_sample) {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <string>
 
 #include <seakeep/core/error.hpp>
 #include <seakeep/geometry/hulls.hpp>
@@ -47,8 +48,8 @@ TEST_CASE("Simulation input errors name the value", "[motion][errors]") {
   CHECK_NOTHROW(motion::check_setup(s));
 
   s = hemisphere_setup();
-  s.speed = 2.0;
-  CHECK_THROWS_WITH(motion::check_setup(s), Catch::Contains("speed 2 m/s"));
+  s.speed = std::nan("");
+  CHECK_THROWS_WITH(motion::check_setup(s), Catch::Contains("forward speed nan m/s must be finite"));
   s = hemisphere_setup();
   s.level = forces::Level::body_nonlinear;
   CHECK_THROWS_WITH(motion::check_setup(s), Catch::Contains("level 3 (body_nonlinear) is not implemented"));
@@ -70,4 +71,26 @@ TEST_CASE("A wave that leaves the bow or stern dry is refused at level 1", "[mot
   s.level = forces::Level::froude_krylov;
   s.fk_mesh = {8, 6};
   CHECK_NOTHROW(motion::check_setup(s));
+}
+
+TEST_CASE("Level 1 carries on through a bow emergence, with one notice, or stops on request", "[motion][errors]") {
+  // A 1 m hemisphere released 0.5 m above its equilibrium in a small wave: its rim (the 'bow' and
+  // 'stern' points of the level-1 check, keel depth 0.44 m within 5 % of the length of the ends)
+  // leaves the water in the first half period.
+  auto s = hemisphere_setup();
+  s.wave = std::make_shared<waves::AiryWave>(0.01, 3.0);
+  s.initial_displacement[2] = 0.5;
+  s.duration = 0.3;
+  int notices = 0;
+  std::string first;
+  s.notice = [&](std::string_view m) {
+    ++notices;
+    first = std::string(m);
+  };
+  const auto result = motion::simulate(s);
+  CHECK(result.emerged_samples > 1);
+  CHECK(notices == 1);
+  CHECK_THAT(first, Catch::Contains("is out of the water"));
+  s.stop_on_emergence = true;
+  CHECK_THROWS_AS(motion::simulate(s), ParameterError);
 }

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <seakeep/core/constants.hpp>
@@ -65,6 +66,13 @@ struct SimulationSetup {
   double rho = default_sea_water_density;
   std::size_t memory_budget_bytes = std::size_t{4} << 30;  ///< for the cached convolution history
   ProgressReporter progress;                   ///< optional
+  /// Level 1 keeps the mean wetted hull even when the motions take the bow or stern out of the
+  /// water (the relative motion beyond the keel: Ochi's slam criterion counts these events). By
+  /// default the run goes on and reports the first such event through `notice`; true stops it
+  /// with a ParameterError instead.
+  bool stop_on_emergence = false;
+  /// Optional: one-line notices of the run (e.g. the first bow emergence at level 1).
+  std::function<void(std::string_view)> notice;
 };
 
 /// One output sample at t = M Δt.
@@ -94,6 +102,8 @@ struct SimulationInfo {
 
 struct SimulationResult {
   SimulationInfo info;
+  /// Level 1: samples at which the bow or stern keel was out of the water (linear theory carried on).
+  int emerged_samples = 0;
   std::vector<TimeSample> samples;  ///< t = 0, Δt, ..., steps Δt
 };
 
