@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# The main job: set up, build, and run the Wigley hull in head regular waves (lambda/L 1.2, kA 0.08,
-# the wave of Singh & Sen 2007 Figs. 6-9) at levels 1 and 2, then plot heave and pitch (with the
-# relative motion and velocity at the bow) to out/wigley_heave_pitch.png. The run is at zero speed
-# until the solver's forward-speed terms land; the hydrostatics and a VTK mesh come first.
+# The main job: set up, build, and run the Wigley hull at Fn 0.2 in head regular waves (lambda/L 1.2,
+# kA 0.08: Singh & Sen 2007 Figs. 6-9) at levels 1 and 2, then plot heave and pitch (with the
+# relative motion and velocity at the bow) to out/wigley_heave_pitch.png. The hydrostatics and a VTK
+# mesh come first. A few minutes on 2 cores (level 2 integrates the pressures on ~8000 fine panels).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -11,7 +11,7 @@ mkdir -p out
 seakeep=build/release/bin/seakeep
 "$seakeep" hydrostatics wigley --panels 2000 | tee out/wigley_hydrostatics.txt
 "$seakeep" mesh wigley --panels 2000 --vtk out/wigley_wetted.vtk
-case=examples/cases/wigley_fn0_wl12_ka008.toml
+case=examples/cases/fig06_wigley_fn020_wl12_ka008.toml
 for level in 1 2; do
   "$seakeep" run "$case" --set level=$level --out out/wigley_level$level
 done
