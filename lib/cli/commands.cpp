@@ -440,6 +440,9 @@ int run(int argc, char** argv) {
     if (*run_cmd) return run_case(run_args, std::cerr);
 #endif
     if (*green) return run_green_eval(std::cin, std::cout, std::cerr, green_g);
+  } catch (const seakeep::DivergenceError& e) {
+    std::cerr << "seakeep: stopped: " << e.what() << "\n";
+    return 4;
   } catch (const seakeep::Error& e) {
     std::cerr << "seakeep: error: " << e.what() << "\n";
     return 2;

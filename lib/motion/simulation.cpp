@@ -18,6 +18,16 @@ namespace seakeep::motion {
 
 namespace {
 
+/// The watchdog's check of the accepted forces (a singular or broken hydrodynamic history shows here first).
+void check_forces_finite(const Vec6& f, int step, double t) {
+  if (f.allFinite()) return;
+  throw DivergenceError(t, step,
+                        fmt::format("simulation stopped at t = {:.6g} s (step {}): the hydrodynamic or wave forces "
+                                    "are no longer finite ({}, {}, {}, {}, {}, {}); check the mesh (degenerate "
+                                    "panels), the wave and the time step",
+                                    t, step, f[0], f[1], f[2], f[3], f[4], f[5]));
+}
+
 /// Bow and stern points of the mean waterline with the keel depth there (the deepest vertex within
 /// 5 % of the length from each end), for the level-1 dry-end check.
 struct HullEnd {
@@ -106,18 +116,33 @@ Prepared prepare(const SimulationSetup& s) {
 
   Prepared p;
   p.ends = hull_ends(mean);
-  // Level 1 is linear about the mean hull: refuse an incident wave whose trough uncovers the keel
-  // at the bow or stern (motions are checked again as the run goes).
+  // Level 1 is linear about the mean hull: refuse an incident wave whose troughs uncover the keel at
+  // the bow and the stern at the same time (the hull would hang in the air at both ends); one end
+  // alone is a notice (a transom or a forefoot emerging is what slam statistics count).
   if (s.wave && s.level == forces::Level::linear) {
-    for (const HullEnd& end : p.ends) {
-      for (int n = 0; n <= steps; ++n) {
-        const double eta = s.wave->elevation(end.x + s.speed * n * s.dt, 0.0, n * s.dt);
-        SEAKEEP_VERIFY(eta >= -end.depth,
-                       "level 1: the incident wave leaves the {} dry: elevation {:.4g} m at x = {:.4g} m, t = {:.4g} s "
-                       "is below the keel there ({:.4g} m); level 1 is linear about the mean hull: use a smaller wave "
-                       "or level 2",
-                       end.name, eta, end.x, n * s.dt, -end.depth);
+    bool noticed = false;
+    for (int n = 0; n <= steps; ++n) {
+      const double t = n * s.dt;
+      int dry = 0;
+      for (const HullEnd& end : p.ends) {
+        if (s.wave->elevation(end.x + s.speed * t, 0.0, t) < -end.depth) ++dry;
       }
+      if (dry == 0) continue;
+      const double eta_bow = s.wave->elevation(p.ends[0].x + s.speed * t, 0.0, t);
+      const double eta_stern = s.wave->elevation(p.ends[1].x + s.speed * t, 0.0, t);
+      const std::string where = fmt::format(
+          "at t = {:.4g} s the incident elevation is {:.4g} m at the bow (keel {:.4g} m) and {:.4g} m at the "
+          "stern (keel {:.4g} m)",
+          t, eta_bow, -p.ends[0].depth, eta_stern, -p.ends[1].depth);
+      SEAKEEP_VERIFY(dry < 2,
+                     "level 1: the incident wave leaves the bow and the stern dry: {}; level 1 is linear about the "
+                     "mean hull: use a smaller wave or level 2",
+                     where);
+      if (!noticed && s.notice) {
+        s.notice("level 1: the incident wave alone uncovers the keel at one end: " + where +
+                 "; level 1 stays linear about the mean hull");
+      }
+      noticed = true;
     }
   }
   p.model = std::make_unique<forces::PotentialForceModel>(o);
@@ -215,15 +240,43 @@ SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on
     result.samples.push_back(sample);
   };
 
+  // The watchdog (issue 8): a non-finite state or a motion beyond its bound stops the run with
+  // the time, step and degree of freedom; the samples emitted so far stay valid.
+  static constexpr const char* dof_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  const double max_translation =
+      setup.watchdog_translation > 0.0 ? setup.watchdog_translation : setup.hull->particulars().length;
+  const double max_angle = setup.watchdog_angle > 0.0 ? setup.watchdog_angle : 1.0;
+  const char* likely =
+      "likely a numerical instability (try a smaller dt, the rk4 integrator, or a finer mesh) or an "
+      "undamped resonance; the results up to the previous step are written";
+  auto watchdog = [&](int step, double t) {
+    for (int k = 0; k < 12; ++k) {
+      if (std::isfinite(y[k])) continue;
+      throw DivergenceError(t, step,
+                            fmt::format("simulation stopped at t = {:.6g} s (step {}, dt = {} s): the {} {} is no "
+                                        "longer finite; {}",
+                                        t, step, setup.dt, dof_names[k % 6], k < 6 ? "displacement" : "velocity",
+                                        likely));
+    }
+    for (int k = 0; k < 6; ++k) {
+      const double bound = k < 3 ? max_translation : max_angle;
+      if (std::abs(y[k]) <= bound) continue;
+      throw DivergenceError(t, step,
+                            fmt::format("simulation stopped at t = {:.6g} s (step {}, dt = {} s): {} = {:.6g} {} is "
+                                        "beyond the watchdog bound {:.6g} {}; {}",
+                                        t, step, setup.dt, dof_names[k], y[k], k < 3 ? "m" : "rad", bound,
+                                        k < 3 ? "m" : "rad", likely));
+    }
+  };
   system.accept(0.0, y);
   emit(0.0);
   for (int n = 0; n < p.info.steps; ++n) {
     const double t = n * setup.dt;
     integrator->step(system, t, setup.dt, y);
-    SEAKEEP_VERIFY(y.allFinite(), "simulation: the state is no longer finite at t = {} s (dt = {} s)",
-                   t + setup.dt, setup.dt);
     const double t1 = (n + 1) * setup.dt;
+    watchdog(n + 1, t1);
     system.accept(t1, y);
+    check_forces_finite(system.accepted_forces().total(), n + 1, t1);
     emit(t1);
     if (setup.progress) setup.progress("simulation", static_cast<double>(n + 1) / p.info.steps);
   }

@@ -71,6 +71,70 @@ TEST_CASE("A wave that leaves the bow or stern dry is refused at level 1", "[mot
   s.level = forces::Level::froude_krylov;
   s.fk_mesh = {8, 6};
   CHECK_NOTHROW(motion::check_setup(s));
+  // A trough at one end only (half a wave length = the diameter: the crest is at the other end)
+  // is a notice, not a refusal.
+  s = hemisphere_setup();
+  s.wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(0.6, 4.0, 0.0, wo));
+  int notices = 0;
+  s.notice = [&](std::string_view m) {
+    ++notices;
+    CHECK_THAT(std::string(m), Catch::Contains("uncovers the keel at one end"));
+  };
+  CHECK_NOTHROW(motion::check_setup(s));
+  CHECK(notices == 1);
+}
+
+namespace {
+/// An incident wave that turns to NaN after t_bad, for the watchdog test.
+class PoisonedWave final : public waves::IncidentWave {
+ public:
+  explicit PoisonedWave(double t_bad) : airy_(0.01, 3.0), t_bad_(t_bad) {}
+  double elevation(double x, double y, double t) const noexcept override { return airy_.elevation(x, y, t); }
+  waves::WaveState evaluate(const Vec3& x, double t) const noexcept override {
+    waves::WaveState w = airy_.evaluate(x, t);
+    if (t > t_bad_) w.dynamic_pressure = std::nan("");
+    return w;
+  }
+  double gravity() const noexcept override { return airy_.gravity(); }
+  double density() const noexcept override { return airy_.density(); }
+  double depth() const noexcept override { return airy_.depth(); }
+  double heading() const noexcept override { return airy_.heading(); }
+
+ private:
+  waves::AiryWave airy_;
+  double t_bad_;
+};
+}  // namespace
+
+TEST_CASE("The watchdog stops a run with the time, step and degree of freedom", "[motion][errors]") {
+  // A motion beyond its bound: heave released 0.2 m high with a 0.1 m bound.
+  auto s = hemisphere_setup();
+  s.initial_displacement[2] = 0.09;
+  s.initial_velocity[2] = 1.0;
+  s.watchdog_translation = 0.1;
+  int samples = 0;
+  try {
+    motion::simulate(s, [&](const motion::TimeSample&) { ++samples; });
+    FAIL("the watchdog did not stop the run");
+  } catch (const DivergenceError& e) {
+    INFO(e.what());
+    CHECK_THAT(std::string(e.what()), Catch::Contains("heave = ") && Catch::Contains("beyond the watchdog bound 0.1 m"));
+    CHECK(e.step() >= 1);
+    CHECK(e.step() == samples);  // every step before the stop was delivered
+    CHECK(e.time() == Approx(e.step() * s.dt));
+  }
+  // Non-finite forces: a wave whose pressure turns to NaN after 0.2 s.
+  s = hemisphere_setup();
+  s.wave = std::make_shared<PoisonedWave>(0.2);
+  try {
+    motion::simulate(s);
+    FAIL("the watchdog did not stop the run");
+  } catch (const DivergenceError& e) {
+    INFO(e.what());
+    CHECK_THAT(std::string(e.what()), Catch::Contains("no longer finite"));
+    CHECK(e.time() > 0.2 - 1e-9);
+    CHECK(e.time() < 0.2 + 2 * s.dt);
+  }
 }
 
 TEST_CASE("Level 1 carries on through a bow emergence, with one notice, or stops on request", "[motion][errors]") {

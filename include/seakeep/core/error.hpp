@@ -49,6 +49,21 @@ class ConvergenceError : public Error {
   using Error::Error;
 };
 
+/// A time-domain run stopped by its watchdog (non-finite state, a motion beyond its bound): the
+/// message names the time, the step, the degree of freedom and the likely cause; the results
+/// written before it stay valid. `seakeep run` exits with status 4 on it.
+class DivergenceError : public Error {
+ public:
+  DivergenceError(double time, int step, const std::string& what)
+      : Error(what), time_(time), step_(step) {}
+  [[nodiscard]] double time() const noexcept { return time_; }
+  [[nodiscard]] int step() const noexcept { return step_; }
+
+ private:
+  double time_;
+  int step_;
+};
+
 }  // namespace seakeep
 
 /// Always-on check of user input at a layer boundary: throws seakeep::ParameterError with a

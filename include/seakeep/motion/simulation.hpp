@@ -73,6 +73,12 @@ struct SimulationSetup {
   bool stop_on_emergence = false;
   /// Optional: one-line notices of the run (e.g. the first bow emergence at level 1).
   std::function<void(std::string_view)> notice;
+  /// Watchdog bounds: the run stops with a seakeep::DivergenceError (time, step, DOF, cause) when a
+  /// translation of G exceeds `watchdog_translation` [m] (default: the hull length) or an angle
+  /// exceeds `watchdog_angle` [rad] (default 1 rad ≈ 57°), or when the state or the forces stop
+  /// being finite. Non-positive values: the default.
+  double watchdog_translation = 0.0;
+  double watchdog_angle = 0.0;
 };
 
 /// One output sample at t = M Δt.
