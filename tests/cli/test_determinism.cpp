@@ -34,7 +34,7 @@ const std::string source_dir = fs::path(SEAKEEP_DATA_DIR).parent_path().string()
 
 // An irregular sea with a seed (the seed decides the phases), shortened and coarsened for speed:
 // the Wigley in an ITTC sea (examples/cases/fig16), 16 × 4 panels per side, 40 steps, at zero
-// speed (the run refuses forward speed until the BEM has it).
+// speed (written before the run had forward speed; a Fn > 0 twin is still to add).
 const std::vector<std::string> small_irregular = {"time.duration=4.0", "hull.panels_length=16",
                                                   "hull.panels_girth=4", "wave.components=40", "speed.froude=0"};
 
