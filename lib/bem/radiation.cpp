@@ -82,25 +82,20 @@ RadiationIrf radiation_irf(const geometry::PanelMesh& wetted, const RadiationOpt
   //   φ_mem^M = P σ_mem^M + C_φ^M σ∞ + Σ_{m=1}^{M−1} Δt C_φ^{M−m} σ_mem^m
   // (the trapezoidal end terms vanish: σ_mem(0) = 0 and Gf_t(lag 0) = 0).
   // With a lid the sources are body then lid panels, and the lid rows cancel φ_mem there.
-  std::vector<Eigen::MatrixXd> sigma(static_cast<std::size_t>(steps) + 1, Eigen::MatrixXd::Zero(n + nl, nk));
+  // The sums are MemoryConvolution's S^M = Σ_{m<M} w_m C^{M−m} σ^m with σ^0 = σ∞, w_0 = 1 and
+  // σ^m = σ_mem^m, w_m = Δt: all forced modes as columns of one blocked matrix–matrix sum.
+  MemoryConvolution memory(history, nk);
+  memory.push(sigma_inf, 1.0);
   std::vector<Eigen::MatrixXd> force(static_cast<std::size_t>(steps) + 1, Eigen::MatrixXd::Zero(6, nk));
   // At speed: Σ ∂φ_mem/∂x n_j a, for the −U ∂φ/∂x part of the earth-frame pressure.
   std::vector<Eigen::MatrixXd> force_x(moving ? static_cast<std::size_t>(steps) + 1 : 0, Eigen::MatrixXd::Zero(6, nk));
-  Eigen::MatrixXd rhs(n, nk);
-  Eigen::MatrixXd phi(n + nl, nk);
   Eigen::MatrixXd phi_x(moving ? n : 0, nk);
   for (int M = 1; M <= steps; ++M) {
-    rhs.noalias() = history.normal(M) * sigma_inf;
-    phi.noalias() = history.potential(M) * sigma_inf;
-    if (moving) phi_x.noalias() = history.gradient_x(M) * sigma_inf;
-    for (int m = 1; m < M; ++m) {
-      const Eigen::MatrixXd& s = sigma[static_cast<std::size_t>(m)];
-      rhs.noalias() += options.dt * history.normal(M - m) * s;
-      phi.noalias() += options.dt * history.potential(M - m) * s;
-      if (moving) phi_x.noalias() += options.dt * history.gradient_x(M - m) * s;
-    }
-    Eigen::MatrixXd& s_new = sigma[static_cast<std::size_t>(M)];
-    s_new = rankine.solve(-rhs, -phi.bottomRows(nl));
+    const MemorySums& sums = memory.sums();
+    const Eigen::MatrixXd& rhs = sums.normal;
+    const Eigen::MatrixXd& phi = sums.potential;
+    if (moving) phi_x = sums.gradient_x;
+    const Eigen::MatrixXd s_new = rankine.solve(-rhs, -phi.bottomRows(nl));
     const Eigen::MatrixXd phi_body = rankine.potential * s_new + phi.topRows(n);
     force[static_cast<std::size_t>(M)].noalias() = weights.transpose() * phi_body;  // Σ φ n_j a
     if (options.record_potentials) {
@@ -111,6 +106,7 @@ RadiationIrf radiation_irf(const geometry::PanelMesh& wetted, const RadiationOpt
       phi_x.noalias() += rankine.gradient_x * s_new;
       force_x[static_cast<std::size_t>(M)].noalias() = weights.transpose() * phi_x;
     }
+    if (M < steps) memory.push(s_new, options.dt);  // the last step's strengths are not needed
     if (options.progress) options.progress("radiation impulse response", static_cast<double>(M) / steps);
   }
   // K = −ρ d/dt Σ φ_mem n a (+ ρ U Σ ∂φ_mem/∂x n a at speed): second-order differences
