@@ -29,6 +29,11 @@ foreach(layer IN ITEMS waves green bem forces motion post io)
     seakeep_add_test_dir(${layer} seakeep::${layer})
   endif()
 endforeach()
+# tests/validation/test_rao_frequency_domain.cpp runs the simulation and the frequency-domain
+# coefficients (bem, motion, post, waves) beside the geometry-only validation tests.
+if(TARGET test_validation AND TARGET seakeep::motion AND TARGET seakeep::post)
+  target_link_libraries(test_validation PRIVATE seakeep::bem seakeep::motion seakeep::post seakeep::waves)
+endif()
 if(TARGET seakeep_cli)
   add_subdirectory(cli)
 endif()
