@@ -42,7 +42,9 @@ else
     if [[ -d tests/$l && $l != architecture ]]; then targets+=("test_$l"); fi
   done
   cmake --build "$build" -j 2 --target "${targets[@]}"
-  selection=(-L "^($(IFS='|'; echo "${labels[*]}"))\$")
+  # The validation label's time-domain RAO comparison (about 24 s of CPU in release, so some 8 min
+  # instrumented) runs the same bem/forces/motion code as the cli runs: left to the release suite.
+  selection=(-L "^($(IFS='|'; echo "${labels[*]}"))\$" -E "level-1 time-domain heave and pitch RAOs")
 fi
 echo "ci_sanitize: build $((SECONDS - start)) s" >&2
 
