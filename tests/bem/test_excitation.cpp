@@ -20,6 +20,8 @@
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/panelise.hpp>
 
+#include "hulme_reference.hpp"
+
 using namespace seakeep;
 
 namespace {
@@ -27,26 +29,8 @@ namespace {
 constexpr double g = 9.81;
 constexpr double rho = 1025.0;
 
-struct HulmeRow {
-  double ka, a33, b33;
-};
-
-/// tests/data/hulme1982_hemisphere_heave.csv: ka, A33/(ρ 2/3 π a³), B33/(ρ ω 2/3 π a³).
-std::vector<HulmeRow> hulme() {
-  std::ifstream in(std::string(SEAKEEP_TEST_DATA_DIR) + "/hulme1982_hemisphere_heave.csv");
-  REQUIRE(in.good());
-  std::vector<HulmeRow> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream s(line);
-    HulmeRow r{};
-    s >> r.ka >> r.a33 >> r.b33;
-    rows.push_back(r);
-  }
-  return rows;
-}
+using bem::test::HulmeRow;
+using bem::test::hulme;
 
 /// Exact Froude–Krylov heave force on the hemisphere r = a, z ≤ 0, per unit amplitude:
 /// X3 = ρ g ∬ e^{kz} e^{−ikx} (−n_z) dS = ρ g ∫0^a 2π r J0(kr) e^{−k√(a² − r²)} dr (the x phase

@@ -32,6 +32,8 @@
 #include <seakeep/geometry/panelise.hpp>
 #include <seakeep/motion/simulation.hpp>
 
+#include "decay_reference.hpp"
+
 using namespace seakeep;
 
 namespace {
@@ -44,19 +46,7 @@ struct Decay {
 };
 
 Decay measure(const std::vector<motion::TimeSample>& samples, int dof) {
-  std::vector<double> crossings;
-  std::vector<double> extremes;
-  for (std::size_t i = 1; i + 1 < samples.size(); ++i) {
-    const double a = samples[i].displacement[dof], b = samples[i + 1].displacement[dof];
-    if ((a < 0.0) != (b < 0.0)) crossings.push_back(samples[i].t + (samples[i + 1].t - samples[i].t) * a / (a - b));
-    const double p = samples[i - 1].displacement[dof];
-    if ((a - p) * (b - a) < 0.0) {
-      // Parabolic extreme through three samples.
-      const double denom = p - 2.0 * a + b;
-      const double s = 0.5 * (p - b) / denom;
-      extremes.push_back(std::abs(a - 0.25 * (p - b) * s));
-    }
-  }
+  const auto [crossings, extremes] = motion::test::crossings_and_extremes(samples, dof);
   Decay d;
   REQUIRE(crossings.size() >= 7);
   REQUIRE(extremes.size() >= 6);
