@@ -12,17 +12,8 @@ cd "$(dirname "$0")/.."
 
 packages=(clang libclang-rt-14-dev libomp-14-dev cmake make libeigen3-dev libboost-math-dev libfmt-dev
           libtomlplusplus-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "ci_fuzz: installing Debian packages: ${missing[*]}" >&2
-  as_root=()
-  [[ $(id -u) -eq 0 ]] || as_root=(sudo)
-  "${as_root[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+source scripts/install_missing.sh
+install_missing ci_fuzz "${packages[@]}"
 
 seconds=${SEAKEEP_FUZZ_SECONDS:-60}
 jobs=${SEAKEEP_FUZZ_JOBS:-2}
