@@ -61,6 +61,7 @@ PotentialForceModel::PotentialForceModel(const PotentialModelOptions& options)
   history.kernel_table = table_.get();
   history.speed = speed_;
   history.waterline_integral = options.waterline_integral;
+  history.near_quadrature = options.near_quadrature;
   solver_ = std::make_unique<bem::TransientSolver>(wetted_, history);
   const bem::BemPanels& panels = solver_->panels();
   modes_ = bem::mode_normals(panels, cog);

@@ -113,6 +113,7 @@ Prepared prepare(const SimulationSetup& s) {
   o.speed = s.speed;
   o.steady_disturbance = s.steady_disturbance;
   o.m_terms = s.m_terms;
+  o.near_quadrature = s.near_quadrature;
 
   Prepared p;
   p.ends = hull_ends(mean);

@@ -54,6 +54,9 @@ struct PotentialModelOptions {
   /// At speed: the waterline line integral of eq. (12) (bem::HistoryOptions::waterline_integral;
   /// an investigation switch).
   bool waterline_integral = true;
+  /// Gauss points per side for the memory coefficients of near panel pairs
+  /// (bem::HistoryOptions::near_quadrature; 1: the centroid rule, the default).
+  int near_quadrature = 1;
 };
 
 /// Levels 1 and 2 through one class: φ = φ∞ + φ_mem on the mean wetted hull (bem::TransientSolver),

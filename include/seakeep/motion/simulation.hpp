@@ -77,6 +77,8 @@ struct SimulationSetup {
   /// translation of G exceeds `watchdog_translation` [m] (default: the hull length) or an angle
   /// exceeds `watchdog_angle` [rad] (default 1 rad ≈ 57°), or when the state or the forces stop
   /// being finite. Non-positive values: the default.
+  /// Gauss points per side for the memory coefficients of near panel pairs (1: centroid rule).
+  int near_quadrature = 1;
   double watchdog_translation = 0.0;
   double watchdog_angle = 0.0;
 };
