@@ -5,12 +5,13 @@
 # directory, build-asan/. Any sanitizer report fails its test: UBSan halts on the first error
 # (it only warns by default), ASan aborts, LeakSanitizer checks every process at exit.
 #
-# In CI (the default) it runs the labels whose tests are fast under the sanitizers: core, geometry,
-# validation, waves, green, io, post, cli (which runs `seakeep run` end to end, so the bem, forces
-# and motion code runs instrumented too) and architecture. The bem, forces and motion unit tests,
-# the examples and the packaging tests are left out: under ASan + UBSan the time-domain tests
-# run about 20 times slower than in release (measured, docs/robustness.md), which would put CI over
-# its 30 minutes. SEAKEEP_SANITIZE_ALL=1 builds and runs everything (a longer, off-CI check).
+# In CI (the default) it builds and runs the layers every parser and kernel lives in: core, geometry,
+# waves, green, io, post and architecture. Left out of CI: validation, cli, bem, forces, motion, the
+# examples and the packaging tests. Under ASan + UBSan the time-domain tests run about 20 times slower
+# than in release (measured, docs/robustness.md), and building the solver layers and the command line
+# instrumented took over 20 minutes on the 2-core CI machine (measured 2026-12-13, with the cli and
+# validation labels in), which put CI past its 30 minutes. SEAKEEP_SANITIZE_ALL=1 builds and runs
+# everything (a longer, off-CI check; the cli label alone ran clean, docs/robustness.md).
 # Extra arguments go to ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,19 +24,17 @@ install_missing ci_sanitize "${packages[@]}"
 build=build-asan
 start=$SECONDS
 cmake --preset sanitize -B "$build" >/dev/null
-labels=(core geometry validation waves green io post cli architecture)
+labels=(core geometry waves green io post architecture)
 if [[ ${SEAKEEP_SANITIZE_ALL:-0} == 1 ]]; then
   cmake --build "$build" -j 2
   selection=()
 else
-  targets=(seakeep_cli)
+  targets=()
   for l in "${labels[@]}"; do
     if [[ -d tests/$l && $l != architecture ]]; then targets+=("test_$l"); fi
   done
   cmake --build "$build" -j 2 --target "${targets[@]}"
-  # The validation label's time-domain RAO comparison (about 24 s of CPU in release, so some 8 min
-  # instrumented) runs the same bem/forces/motion code as the cli runs: left to the release suite.
-  selection=(-L "^($(IFS='|'; echo "${labels[*]}"))\$" -E "level-1 time-domain heave and pitch RAOs")
+  selection=(-L "^($(IFS='|'; echo "${labels[*]}"))\$")
 fi
 echo "ci_sanitize: build $((SECONDS - start)) s" >&2
 
