@@ -47,18 +47,30 @@ seed fuzz_green_eval tests/fuzz/seeds/green_eval/*
 mkdir -p "$build/findings" "$build/logs"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+# Every target first replays its seed corpus and the past findings (tests/fuzz/regressions/): a
+# failure there fails CI. The exploration that follows is a random search: what it finds in CI is
+# reported loudly, saved under build-fuzz/findings/ (add it to tests/fuzz/regressions/ with the fix),
+# and fails CI only with SEAKEEP_FUZZ_STRICT=1, so that a new finding does not block unrelated work.
+strict=${SEAKEEP_FUZZ_STRICT:-0}
 run_one() {
   local t=$1
   local log="$build/logs/$t.log"
+  if ! "$build/fuzz/$t" "$build/corpus/$t" -runs=0 -timeout="$timeout" -rss_limit_mb=2048 -max_len=65536 \
+       -artifact_prefix="$build/findings/$t-replay-" >"$build/logs/$t.replay.log" 2>&1; then
+    echo "ci_fuzz: $t: FAILED on the seed corpus or a past finding, see $build/logs/$t.replay.log" >&2
+    tail -40 "$build/logs/$t.replay.log" >&2
+    return 1
+  fi
   # -rss_limit_mb: an input that makes a reader allocate gigabytes is a finding, not an OOM kill.
   if "$build/fuzz/$t" "$build/corpus/$t" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 \
        -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/findings/$t-" >"$log" 2>&1; then
     echo "ci_fuzz: $t: ok ($(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$') runs," \
          "corpus $(find "$build/corpus/$t" -type f | wc -l) files)" >&2
   else
-    echo "ci_fuzz: $t: FAILED, see $log and $build/findings/" >&2
+    echo "ci_fuzz: $t: NEW FINDING, see $log and $build/findings/ (fails CI only with SEAKEEP_FUZZ_STRICT=1)" >&2
     tail -40 "$log" >&2
-    return 1
+    [[ $strict == 1 ]] && return 1
+    return 0
   fi
 }
 status=0

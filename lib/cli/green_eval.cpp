@@ -79,6 +79,15 @@ int run_green_eval(std::istream& in, std::ostream& out, std::ostream& err, doubl
       continue;
     }
     const green::TransientGreen v = green::transient_green(R, Z, t, g);
+    if (!std::isfinite(v.Gf) || !std::isfinite(v.Gf_t) || !std::isfinite(v.dGft_dR) || !std::isfinite(v.dGft_dZ)) {
+      // Gf_t grows like r0^(-3/2) and its derivatives like r0^(-5/2) towards R = Z = 0: points
+      // closer than about 1e-120 m overflow double precision (found by fuzzing).
+      err << fmt::format("green-eval: line {}: R = {}, Z = {} is so close to the singular point R = Z = 0 that "
+                         "the kernel overflows double precision (r0 = {:.3g} m); give points farther apart\n",
+                         line_number, R, Z, std::hypot(R, Z));
+      status = 1;
+      continue;
+    }
     out << fmt::format("{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g},{:.15g}\n", R, Z, t, v.Gf, v.Gf_t,
                        v.dGft_dR, v.dGft_dZ);
   }

@@ -104,6 +104,7 @@ TEST_CASE("green-eval rejects malformed lines by line number, prints nothing for
       {"1 -1 -0.1", "t = -0.1"},          {"nan -1 2", "finite"},          {"1 NaN 2", "finite"},
       {"1 -1 inf", "finite"},             {"0 0 1", "singular"},           {"1,-1,2", "three numbers"},
       {"1 -1 1e999", "not a number"},
+      {"1e-94 0 3", "overflows double precision"},  // found by fuzzing: r0 = 1e-94 m
   };
   for (const Case& c : cases) {
     INFO("input line: " << c.line);
