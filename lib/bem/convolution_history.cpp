@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <seakeep/bem/convolution_history.hpp>
 
+#include <seakeep/core/state_archive.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -455,6 +457,42 @@ const MemorySums& MemoryConvolution::sums() {
   }
   sums_step_ = m;
   return sums_;
+}
+
+void MemoryConvolution::save_state(StateWriter& out) const {
+  out.section("bem.memory_convolution");
+  out.put(static_cast<std::int64_t>(columns_));
+  out.put(static_cast<std::int64_t>(block_));
+  out.put(static_cast<std::int64_t>(pushed_));
+  out.put(static_cast<std::int64_t>(far_done_));
+  out.put(Eigen::MatrixXd(weighted_.leftCols(static_cast<Index>(pushed_) * columns_)));
+  for (MemoryKind k : kinds_) out.put(partial_[static_cast<std::size_t>(k)]);
+}
+
+void MemoryConvolution::restore_state(StateReader& in) {
+  in.section("bem.memory_convolution");
+  in.expect("memory-sum columns", static_cast<std::int64_t>(columns_));
+  in.expect("memory-sum block size", static_cast<std::int64_t>(block_));
+  const std::int64_t pushed = in.get_int();
+  const std::int64_t far_done = in.get_int();
+  if (pushed < 0 || pushed > history_.options().steps + 1 || far_done < -1 || far_done > pushed) {
+    throw CheckpointError(fmt::format("{}: memory convolution at step {} (block {}) does not fit a history of {} steps",
+                                      in.what(), pushed, far_done, history_.options().steps));
+  }
+  const Index width = static_cast<Index>(pushed) * columns_;
+  weighted_.leftCols(width) = in.get_matrix("the weighted source strengths", history_.sources(), width);
+  weighted_.rightCols(weighted_.cols() - width).setZero();
+  if (weighted_single_.size() > 0) {
+    weighted_single_.leftCols(width) = weighted_.leftCols(width).cast<float>();
+    weighted_single_.rightCols(weighted_single_.cols() - width).setZero();
+  }
+  for (MemoryKind k : kinds_) {
+    Eigen::MatrixXd& p = partial_[static_cast<std::size_t>(k)];
+    p = in.get_matrix("the memory partial sums", p.rows(), p.cols());
+  }
+  pushed_ = static_cast<int>(pushed);
+  far_done_ = static_cast<int>(far_done);
+  sums_step_ = -1;
 }
 
 }  // namespace seakeep::bem

@@ -2,6 +2,9 @@
 #include <seakeep/bem/transient_solver.hpp>
 
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/state_archive.hpp>
+
+#include <utility>
 
 namespace seakeep::bem {
 
@@ -74,6 +77,38 @@ StepPotential TransientSolver::step(const Eigen::VectorXd& normal_velocity) {
   }
   ++steps_;
   return out;
+}
+
+void TransientSolver::save_state(StateWriter& out) const {
+  out.section("bem.transient_solver");
+  out.put(static_cast<std::int64_t>(panels_.size()));
+  out.put(static_cast<std::int64_t>(panels_.source_count()));
+  out.put(static_cast<std::int64_t>(history_.options().steps));
+  out.put(history_.options().dt);
+  out.put(static_cast<std::int64_t>(steps_));
+  out.put(static_cast<std::int64_t>(sigma_.size()));
+  for (const Eigen::VectorXd& s : sigma_) out.put(s);
+  memory_.save_state(out);
+}
+
+void TransientSolver::restore_state(StateReader& in) {
+  in.section("bem.transient_solver");
+  in.expect("BEM panels", static_cast<std::int64_t>(panels_.size()));
+  in.expect("BEM source panels", static_cast<std::int64_t>(panels_.source_count()));
+  in.expect("history steps", static_cast<std::int64_t>(history_.options().steps));
+  in.expect("dt", history_.options().dt);
+  const std::int64_t steps = in.get_int();
+  const std::int64_t plain = in.get_int();
+  if (steps < 0 || steps > history_.options().steps + 1 || plain < 0 || plain > steps) {
+    throw CheckpointError(fmt::format("{}: transient solver at step {} does not fit a history of {} steps", in.what(),
+                                      steps, history_.options().steps));
+  }
+  std::vector<Eigen::VectorXd> sigma;
+  sigma.reserve(static_cast<std::size_t>(plain));
+  for (std::int64_t m = 0; m < plain; ++m) sigma.emplace_back(in.get_matrix("a step's source strengths", panels_.source_count(), 1));
+  memory_.restore_state(in);
+  sigma_ = std::move(sigma);
+  steps_ = static_cast<int>(steps);
 }
 
 }  // namespace seakeep::bem

@@ -446,6 +446,18 @@ int run(int argc, char** argv) {
                       "wave patch as .vtp files under OUT/vtk/, listed in the ParaView collection OUT/run.pvd")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--quiet", run_args.quiet, "no progress bar and no opening line: only the final summary line on stderr");
+  run_cmd->add_option("--checkpoint-every", run_args.checkpoint_every,
+                      "every N steps write the restartable state of the run to OUT/checkpoint.skc (atomically; levels "
+                      "1-2); Ctrl-C writes one in any case and exits with status 130")
+      ->check(CLI::NonNegativeNumber);
+  run_cmd->add_flag("--resume", run_args.resume,
+                    "continue the run from OUT/checkpoint.skc (same CASE, --set values and --out): the result is that "
+                    "of the uninterrupted run");
+  run_cmd->add_option("--stop-after", run_args.stop_after,
+                      "stop after step N (counted from t = 0) as Ctrl-C does: checkpoint, time series so far, exit "
+                      "status 130 (a batch job inside a time limit)")
+      ->check(CLI::NonNegativeNumber);
+  run_args.catch_interrupt = true;
 
   SweepArgs sweep_args;
   auto* sweep_cmd = app.add_subcommand(

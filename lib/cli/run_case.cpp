@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +23,7 @@
 #include <seakeep/core/constants.hpp>
 #include <seakeep/core/error.hpp>
 #include <seakeep/core/progress.hpp>
+#include <seakeep/core/state_archive.hpp>
 #include <seakeep/geometry/offsets_hull.hpp>
 #include <seakeep/geometry/panel_mesh.hpp>
 #include <seakeep/geometry/panelise.hpp>
@@ -217,7 +220,48 @@ Vec3 point_position(const Vec6& xi, const Vec3& cog, const Vec3& probe) {
   return cog + xi.head<3>() + rotation.rotation * (probe - cog);
 }
 
+/// Ctrl-C while stepping: the first SIGINT asks the run to stop after the step under way (it then
+/// writes its checkpoint); a second one ends the process at once, as without the handler.
+volatile std::sig_atomic_t interrupt_requested = 0;
+
+void on_run_interrupt(int) {
+  if (interrupt_requested != 0) {
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+    return;
+  }
+  interrupt_requested = 1;
+}
+
+/// The SIGINT handler for the lifetime of one run, the previous one restored after it.
+class InterruptGuard {
+ public:
+  explicit InterruptGuard(bool on) : on_(on) {
+    interrupt_requested = 0;
+    if (!on_) return;
+    struct sigaction sa {};
+    sa.sa_handler = on_run_interrupt;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &previous_);
+  }
+  ~InterruptGuard() {
+    if (on_) sigaction(SIGINT, &previous_, nullptr);
+  }
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+ private:
+  bool on_;
+  struct sigaction previous_ {};
+};
+
+/// Version of the checkpoint layout (the sections below and those of the layers).
+constexpr std::int64_t checkpoint_format = 1;
+constexpr std::int64_t byte_order_mark = 0x0102030405060708;
+
 }  // namespace
+
+std::string checkpoint_path(const std::string& out) { return (fs::path(out) / "checkpoint.skc").string(); }
 
 const std::vector<std::string>& timeseries_columns() {
   static const std::vector<std::string> names(std::begin(columns), std::end(columns));
@@ -272,6 +316,12 @@ int run_case(const RunArgs& args, std::ostream& log) {
                  "every step); run without --vtk-every or with --set level=1 or 2",
                  c.level);
 
+  SEAKEEP_VERIFY(args.checkpoint_every >= 0, "--checkpoint-every {}: give a number of steps ≥ 1 (0: none)", args.checkpoint_every);
+  SEAKEEP_VERIFY((args.checkpoint_every == 0 && !args.resume) || c.level <= 2,
+                 "{}: checkpoint and restart support levels 1 and 2 (level {} re-panelises the hull every step and "
+                 "does not save its state yet); run without it or with --set level=1 or 2",
+                 args.resume ? "--resume" : "--checkpoint-every", c.level);
+
   const motion::SimulationInfo info = motion::check_setup(setup);
   // The bar only where someone watches it: a terminal, and not --quiet.
   auto progress = std::make_shared<RunProgress>(args.progress && !args.quiet && isatty(STDERR_FILENO) == 1,
@@ -286,10 +336,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
 
   fs::create_directories(args.out);
   const fs::path series_path = fs::path(args.out) / "timeseries.csv";
-  std::ofstream series(series_path);
-  if (!series) throw Error(fmt::format("cannot write {}", series_path.string()));
-  for (int i = 0; i < n_columns; ++i) series << (i ? "," : "") << columns[i];
-  series << "\n";
+  std::ofstream series;
 
   std::vector<std::vector<double>> data(n_columns);
   double previous_rw2 = std::numeric_limits<double>::quiet_NaN();
@@ -329,6 +376,103 @@ int run_case(const RunArgs& args, std::ostream& log) {
     }
   }
   int sample_index = 0;
+
+  // Checkpoints (OUT/checkpoint.skc): a header that names the case and the version, this driver's
+  // state (the time series' length, the columns kept for the summary, the VTK collection) and the
+  // simulation's own archive (motion, then the force model, then the BEM history).
+  const std::string ckpt_path = checkpoint_path(args.out);
+  std::string case_identity = read_file_bytes(args.case_file);
+  for (const std::string& o : args.overrides) case_identity += "\n--set " + o;
+  const auto case_fingerprint = static_cast<std::int64_t>(fingerprint(case_identity));
+  std::string case_label = args.case_file;
+  for (const std::string& o : args.overrides) case_label += " --set " + o;
+  int checkpoint_step = -1;
+  auto write_checkpoint = [&](int step, double t, const std::string& simulation_state) {
+    StateWriter w;
+    w.section("seakeep.checkpoint");
+    w.put(std::string_view("seakeep checkpoint"));
+    w.put(checkpoint_format);
+    w.put(byte_order_mark);
+    w.put(std::string_view(seakeep_version()));
+    w.put(case_fingerprint);
+    w.put(std::string_view(case_label));
+    w.section("cli.run_case");
+    w.put(static_cast<std::int64_t>(step));
+    w.put(t);
+    w.put(static_cast<std::int64_t>(series.tellp()));
+    w.put(static_cast<std::int64_t>(sample_index));
+    w.put(previous_rw2);
+    w.put(previous_t);
+    w.put(static_cast<std::int64_t>(nearest_panel));
+    for (const std::vector<double>& column : data) w.put(column);
+    w.put(static_cast<std::int64_t>(collection.size()));
+    for (const CollectionEntry& e : collection) {
+      w.put(e.t);
+      w.put(static_cast<std::int64_t>(e.part));
+      w.put(std::string_view(e.file));
+    }
+    w.put(std::string_view(simulation_state));
+    write_file_atomically(ckpt_path, w.bytes());
+    checkpoint_step = step;
+  };
+  std::string resume_state;
+  if (args.resume) {
+    const std::string bytes = read_file_bytes(ckpt_path);
+    StateReader in(bytes, ckpt_path);
+    const auto refuse = [&](const std::string& why) {
+      throw CheckpointError(fmt::format("{}: {}; run without --resume to start afresh", ckpt_path, why));
+    };
+    in.section("seakeep.checkpoint");
+    if (in.get_string() != "seakeep checkpoint") refuse("not a seakeep checkpoint");
+    const std::int64_t format = in.get_int();
+    if (format != checkpoint_format) refuse(fmt::format("checkpoint format {}, this seakeep reads format {}", format, checkpoint_format));
+    if (in.get_int() != byte_order_mark) refuse("written on a machine of another byte order");
+    const std::string version = in.get_string();
+    if (version != seakeep_version()) {
+      refuse(fmt::format("written by seakeep {}, this is seakeep {} (a checkpoint is resumed by the version that wrote it)",
+                         version, seakeep_version()));
+    }
+    const std::int64_t fp = in.get_int();
+    const std::string label = in.get_string();
+    if (fp != case_fingerprint) {
+      refuse(fmt::format("written for the case '{}', this run is '{}' (the case file or the --set values differ)", label,
+                         case_label));
+    }
+    in.section("cli.run_case");
+    checkpoint_step = static_cast<int>(in.get_int());
+    (void)in.get_double();
+    const std::int64_t offset = in.get_int();
+    sample_index = static_cast<int>(in.get_int());
+    previous_rw2 = in.get_double();
+    previous_t = in.get_double();
+    nearest_panel = static_cast<int>(in.get_int());
+    for (std::vector<double>& column : data) column = in.get_doubles();
+    const std::int64_t entries = in.get_int();
+    for (std::int64_t e = 0; e < entries; ++e) {
+      CollectionEntry entry{};
+      entry.t = in.get_double();
+      entry.part = static_cast<int>(in.get_int());
+      entry.file = in.get_string();
+      collection.push_back(entry);
+    }
+    resume_state = in.get_string();
+    std::error_code ec;
+    const auto size = fs::file_size(series_path, ec);
+    if (ec || size < static_cast<std::uintmax_t>(offset)) {
+      refuse(fmt::format("{} has {} bytes, the checkpoint's step {} needs the first {}: the output folder is not the one "
+                         "the checkpoint was written in",
+                         series_path.string(), ec ? 0 : size, checkpoint_step, offset));
+    }
+    // The rows written after the checkpoint are written again by the resumed run.
+    fs::resize_file(series_path, static_cast<std::uintmax_t>(offset));
+    series.open(series_path, std::ios::app);
+    if (!series) throw Error(fmt::format("cannot write {}", series_path.string()));
+  } else {
+    series.open(series_path);
+    if (!series) throw Error(fmt::format("cannot write {}", series_path.string()));
+    for (int i = 0; i < n_columns; ++i) series << (i ? "," : "") << columns[i];
+    series << "\n";
+  }
   auto write_vtk_step = [&](const motion::TimeSample& s) {
     const double shift = setup.speed * s.t;
     const Index n = vtk_hull.panel_count();
@@ -436,8 +580,29 @@ int run_case(const RunArgs& args, std::ostream& log) {
     fmt::print(log, "{}: level {}, {} wetted panels, dt {} s, {} steps, mass {:.6g} t\n", c.title.empty() ? c.source : c.title,
                c.level, info.wetted_panels, c.dt, info.steps, info.mass_properties.mass / 1000.0);
   }
-  motion::simulate(setup, on_sample);
+  const InterruptGuard interrupt_guard(args.catch_interrupt);
+  motion::RunControl control;
+  control.checkpoint_every = args.checkpoint_every;
+  if (c.level <= 2) control.on_checkpoint = write_checkpoint;
+  SEAKEEP_VERIFY(args.stop_after >= 0 && (args.stop_after == 0 || args.stop_after > checkpoint_step),
+                 "--stop-after {}: give a step after the checkpoint's step {} (0: run to the end)", args.stop_after,
+                 checkpoint_step);
+  control.stop_requested = [&] {
+    return interrupt_requested != 0 || (args.stop_after > 0 && sample_index - 1 >= args.stop_after);
+  };
+  if (args.resume) control.resume = &resume_state;
+  const motion::SimulationResult run = motion::simulate(setup, on_sample, control);
   const double wall_time = progress->elapsed();
+  if (run.interrupted) {
+    const double t_stop = data[0].empty() ? 0.0 : data[0].back();
+    const std::string saved =
+        c.level <= 2 ? fmt::format("wrote {} and {} up to it; continue with --resume (same case, --set values and --out)",
+                                   ckpt_path, series_path.string())
+                     : fmt::format("wrote {} up to it (no checkpoint at level {}: levels 1-2 only)", series_path.string(), c.level);
+    fmt::print(log, "\nseakeep run: interrupted at t = {:.6g} s (step {} of {}); {}\n", t_stop, sample_index - 1,
+               info.steps, saved);
+    return exit_interrupted;
+  }
 
   // Summary: harmonics of the encounter frequency after the transient (regular waves), statistics
   // otherwise, and Ochi's slam count at the probe.

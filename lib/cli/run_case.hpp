@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// `seakeep run CASE.toml [--set key=value ...] [--out DIR] [--vtk-every N] [--quiet]`: one simulation
-// from a case file.
+// `seakeep run CASE.toml [--set key=value ...] [--out DIR] [--vtk-every N] [--checkpoint-every N]
+// [--resume] [--stop-after N] [--quiet]`: one simulation from a case file.
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -17,7 +17,26 @@ struct RunArgs {
   /// Every N steps (and at t = 0) write the wetted hull and the incident-wave patch as VTK XML
   /// PolyData files under OUT/vtk/, listed in the ParaView collection OUT/run.pvd; 0: none.
   int vtk_every = 0;
+  /// Every N steps write the restartable state of the run to OUT/checkpoint.skc (atomically);
+  /// 0: none (Ctrl-C still writes one). Levels 1–2.
+  int checkpoint_every = 0;
+  /// Continue the run from OUT/checkpoint.skc (same case file and --set values): OUT/timeseries.csv
+  /// is cut back to the checkpoint's step and continued; the result is that of the uninterrupted run.
+  bool resume = false;
+  /// Stop after step N (counted from t = 0) as Ctrl-C does: checkpoint, time series so far,
+  /// exit_interrupted (a batch job inside a time limit; tests); 0: run to the end.
+  int stop_after = 0;
+  /// Catch SIGINT (Ctrl-C) while stepping: a final checkpoint, the time series so far, and
+  /// run_case returns exit_interrupted (set by `seakeep run`; off for in-process sweeps).
+  bool catch_interrupt = false;
 };
+
+/// The exit status of a run stopped by Ctrl-C (SIGINT) after writing its checkpoint: 128 + SIGINT,
+/// the shell's status for a command ended by that signal.
+constexpr int exit_interrupted = 130;
+
+/// The checkpoint file of a run in OUT.
+std::string checkpoint_path(const std::string& out);
 
 /// The columns of OUT/timeseries.csv, in order (docs/outputs.md).
 const std::vector<std::string>& timeseries_columns();

@@ -7,6 +7,18 @@
 
 namespace seakeep::forces {
 
+namespace {
+[[noreturn]] void no_checkpoint(Level level) {
+  throw ParameterError(fmt::format("checkpoints: the level {} ({}) force model does not save its state; checkpoint "
+                                   "and restart support levels 1 (linear) and 2 (froude_krylov)",
+                                   static_cast<int>(level), to_string(level)));
+}
+}  // namespace
+
+void ForceModel::save_state(StateWriter& /*out*/) const { no_checkpoint(level()); }
+
+void ForceModel::restore_state(StateReader& /*in*/) { no_checkpoint(level()); }
+
 std::string_view to_string(Level level) {
   switch (level) {
     case Level::linear: return "linear";

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/state_archive.hpp>
 #include <seakeep/forces/body_nonlinear_force_model.hpp>
 #include <seakeep/forces/exact_wrench.hpp>
 #include <seakeep/geometry/clip.hpp>
@@ -232,6 +233,72 @@ ForceBreakdown PotentialForceModel::evaluate(const BodyState& state) const {
   }
   out.memory = memory_force(state.t);
   return out;
+}
+
+namespace {
+void put_vec6s(StateWriter& out, const std::vector<Vec6>& values) {
+  Eigen::MatrixXd m(6, static_cast<Index>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i) m.col(static_cast<Index>(i)) = values[i];
+  out.put(m);
+}
+
+std::vector<Vec6> get_vec6s(StateReader& in, const char* name) {
+  const Eigen::MatrixXd m = in.get_matrix();
+  if (m.rows() != 6) throw CheckpointError(fmt::format("{}: {} has {} rows, expected 6", in.what(), name, m.rows()));
+  std::vector<Vec6> values(static_cast<std::size_t>(m.cols()));
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = m.col(static_cast<Index>(i));
+  return values;
+}
+}  // namespace
+
+void PotentialForceModel::save_state(StateWriter& out) const {
+  out.section("forces.potential_force_model");
+  out.put(static_cast<std::int64_t>(level_));
+  out.put(static_cast<std::int64_t>(wetted_.panel_count()));
+  out.put(dt_);
+  out.put(speed_);
+  put_vec6s(out, memory_projection_);
+  put_vec6s(out, memory_force_);
+  out.put(static_cast<std::int64_t>(panel_memory_.size()));
+  for (const Eigen::VectorXd& v : panel_memory_) out.put(v);
+  out.put(panel_.potential);
+  out.put(panel_.dphi_dt);
+  out.put(dphi_dt_known_);
+  solver_->save_state(out);
+}
+
+void PotentialForceModel::restore_state(StateReader& in) {
+  in.section("forces.potential_force_model");
+  in.expect("force level", static_cast<std::int64_t>(level_));
+  in.expect("wetted panels", static_cast<std::int64_t>(wetted_.panel_count()));
+  in.expect("dt", dt_);
+  in.expect("forward speed", speed_);
+  std::vector<Vec6> projection = get_vec6s(in, "the memory projections");
+  std::vector<Vec6> force = get_vec6s(in, "the memory forces");
+  const Index n = solver_->panels().size();
+  if (force.size() != projection.size() || projection.size() > static_cast<std::size_t>(options_.steps)) {
+    throw CheckpointError(fmt::format("{}: {} memory projections and {} memory forces do not fit a run of {} steps",
+                                      in.what(), projection.size(), force.size(), options_.steps));
+  }
+  const std::int64_t held = in.get_int();
+  if (held < 0 || held > 2) throw CheckpointError(fmt::format("{}: {} panel memories (at most 2)", in.what(), held));
+  std::vector<Eigen::VectorXd> panel_memory;
+  for (std::int64_t k = 0; k < held; ++k) panel_memory.emplace_back(in.get_matrix("a panel memory", n, 1));
+  Eigen::VectorXd potential = in.get_matrix("the panel potential", n, 1);
+  Eigen::VectorXd dphi_dt = in.get_matrix("the panel dphi/dt", n, 1);
+  Eigen::VectorXd known = in.get_matrix("the panel dphi/dt", n, 1);
+  solver_->restore_state(in);
+  if (static_cast<std::size_t>(solver_->steps_taken()) != projection.size()) {
+    throw CheckpointError(fmt::format("{}: the force model has {} accepted steps but its solver {}: the checkpoint is "
+                                      "damaged",
+                                      in.what(), projection.size(), solver_->steps_taken()));
+  }
+  memory_projection_ = std::move(projection);
+  memory_force_ = std::move(force);
+  panel_memory_ = std::move(panel_memory);
+  panel_.potential = std::move(potential);
+  panel_.dphi_dt = std::move(dphi_dt);
+  dphi_dt_known_ = std::move(known);
 }
 
 std::unique_ptr<ForceModel> make_force_model(const PotentialModelOptions& options) {

@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/state_archive.hpp>
 #include <seakeep/forces/body_nonlinear_force_model.hpp>
 #include <seakeep/forces/potential_force_model.hpp>
 #include <seakeep/geometry/hydrostatics.hpp>
@@ -205,7 +206,52 @@ Prepared prepare(const SimulationSetup& s) {
 SimulationInfo check_setup(const SimulationSetup& setup) { return prepare(setup).info; }
 
 SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on_sample) {
+  return simulate(setup, on_sample, RunControl{});
+}
+
+namespace {
+
+/// What identifies the run a checkpoint belongs to, besides the force model's own checks.
+void put_identity(StateWriter& out, const SimulationSetup& s, const Prepared& p) {
+  out.put(static_cast<std::int64_t>(s.level));
+  out.put(static_cast<std::int64_t>(s.integrator));
+  out.put(static_cast<std::int64_t>(p.info.steps));
+  out.put(s.dt);
+  std::int64_t mask = 0;
+  for (int k = 0; k < 6; ++k) mask |= s.free_dofs[static_cast<std::size_t>(k)] ? (1 << k) : 0;
+  out.put(mask);
+  out.put(p.info.mass_properties.mass);
+}
+
+void check_identity(StateReader& in, const SimulationSetup& s, const Prepared& p) {
+  in.expect("level", static_cast<std::int64_t>(s.level));
+  in.expect("integrator", static_cast<std::int64_t>(s.integrator));
+  in.expect("steps", static_cast<std::int64_t>(p.info.steps));
+  in.expect("dt", s.dt);
+  std::int64_t mask = 0;
+  for (int k = 0; k < 6; ++k) mask |= s.free_dofs[static_cast<std::size_t>(k)] ? (1 << k) : 0;
+  in.expect("free-DOF mask", mask);
+  in.expect("mass", p.info.mass_properties.mass);
+}
+
+/// The incident elevation at the centre of gravity and 1 m off it at t: a different wave (height,
+/// length, heading, seed and so its phases) shows here.
+std::array<double, 2> wave_probe(const SimulationSetup& s, const Vec3& cog, double t) {
+  if (!s.wave) return {0.0, 0.0};
+  return {s.wave->elevation(cog.x() + s.speed * t, cog.y(), t), s.wave->elevation(cog.x() + 1.0 + s.speed * t, cog.y() + 1.0, t)};
+}
+
+}  // namespace
+
+SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on_sample, const RunControl& control) {
   Prepared p = prepare(setup);
+  const bool checkpoints = control.checkpoint_every > 0 || control.resume != nullptr;
+  SEAKEEP_VERIFY(control.checkpoint_every >= 0, "simulation: checkpoint every {} steps: give N ≥ 1 (0: none)",
+                 control.checkpoint_every);
+  SEAKEEP_VERIFY(!checkpoints || p.model->supports_checkpoint(),
+                 "simulation: checkpoint and restart support levels 1 (linear) and 2 (froude_krylov), not level {} "
+                 "({})",
+                 static_cast<int>(setup.level), forces::to_string(setup.level));
   const bool small = setup.level == forces::Level::linear;
   RigidBodySystem system(*p.model, p.info.mass_properties, setup.free_dofs, small);
   const auto integrator = make_integrator(setup.integrator);
@@ -285,9 +331,45 @@ SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on
                                         k < 3 ? "m" : "rad", likely));
     }
   };
-  system.accept(0.0, y);
-  emit(0.0);
-  for (int n = 0; n < p.info.steps; ++n) {
+  auto save = [&](int step, double t) {
+    if (!control.on_checkpoint || !p.model->supports_checkpoint()) return;
+    StateWriter out;
+    out.section("motion.simulation");
+    put_identity(out, setup, p);
+    out.put(static_cast<std::int64_t>(step));
+    out.put(t);
+    const std::array<double, 2> probe = wave_probe(setup, cog, t);
+    out.put(probe[0]);
+    out.put(probe[1]);
+    out.put(y);
+    out.put(static_cast<std::int64_t>(result.emerged_samples));
+    p.model->save_state(out);
+    control.on_checkpoint(step, t, out.bytes());
+  };
+  int first_step = 0;
+  if (control.resume != nullptr) {
+    StateReader in(*control.resume, "checkpoint");
+    in.section("motion.simulation");
+    check_identity(in, setup, p);
+    const std::int64_t step = in.get_int();
+    if (step < 0 || step > p.info.steps) {
+      throw CheckpointError(fmt::format("checkpoint: step {} is outside this run of {} steps", step, p.info.steps));
+    }
+    const double t = in.get_double();
+    const std::array<double, 2> probe = wave_probe(setup, cog, t);
+    in.expect("the incident elevation at G at the checkpoint's time (another wave, seed or heading)", probe[0]);
+    in.expect("the incident elevation off G at the checkpoint's time (another wave, seed or heading)", probe[1]);
+    y = in.get_matrix("the state", 12, 1);
+    result.emerged_samples = static_cast<int>(in.get_int());
+    p.model->restore_state(in);
+    if (!in.at_end()) throw CheckpointError("checkpoint: unread data after the force model's state: another seakeep version");
+    first_step = static_cast<int>(step);
+    result.resumed_from_step = first_step;
+  } else {
+    system.accept(0.0, y);
+    emit(0.0);
+  }
+  for (int n = first_step; n < p.info.steps; ++n) {
     const double t = n * setup.dt;
     integrator->step(system, t, setup.dt, y);
     const double t1 = (n + 1) * setup.dt;
@@ -296,6 +378,12 @@ SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on
     check_forces_finite(system.accepted_forces().total(), n + 1, t1);
     emit(t1);
     if (setup.progress) setup.progress("simulation", static_cast<double>(n + 1) / p.info.steps);
+    if (control.stop_requested && control.stop_requested() && n + 1 < p.info.steps) {
+      save(n + 1, t1);
+      result.interrupted = true;
+      break;
+    }
+    if (control.checkpoint_every > 0 && (n + 1) % control.checkpoint_every == 0 && n + 1 < p.info.steps) save(n + 1, t1);
   }
   if (p.level3 != nullptr) {
     result.level3_profile = p.level3->profile();

@@ -14,6 +14,11 @@
 #include <seakeep/core/constants.hpp>
 #include <seakeep/green/transient_table.hpp>
 
+namespace seakeep {
+class StateWriter;
+class StateReader;
+}  // namespace seakeep
+
 namespace seakeep::bem {
 
 /// Storage precision of the cached memory coefficients.
@@ -213,6 +218,14 @@ class MemoryConvolution {
   const MemorySums& sums();
   /// Appends σ^M (sources × columns), M = size(), with its weight w_M (e.g. ½Δt at M = 0, then Δt).
   void push(const Eigen::Ref<const Eigen::MatrixXd>& sigma, double weight);
+
+  /// Checkpoint: the weighted strengths pushed so far and the far-part sums of the current block
+  /// (the coefficients are not saved: they depend on the mesh alone and are recomputed on use).
+  void save_state(StateWriter& out) const;
+  /// Restores save_state()'s state into a convolution built for the same history and columns
+  /// (CheckpointError when the shapes differ); the sums that follow are bit for bit those of the
+  /// run that saved it.
+  void restore_state(StateReader& in);
 
  private:
   void far_part(int block_start);

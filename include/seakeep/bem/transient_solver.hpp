@@ -54,6 +54,14 @@ class TransientSolver {
 
   /// Computes the memory coefficients of lags 1 … last_lag now (ConvolutionHistory::prefill).
   void prefill_history(int last_lag) { history_.prefill(last_lag); }
+  /// Checkpoint: the steps taken and the source strengths of every step (through the memory sums);
+  /// the Rankine factorisation and the memory coefficients are rebuilt from the mesh, not saved.
+  void save_state(StateWriter& out) const;
+  /// Restores save_state()'s state into a solver built on the same mesh and options
+  /// (CheckpointError when they differ): the steps that follow are bit for bit those of the run
+  /// that saved it.
+  void restore_state(StateReader& in);
+
   /// The history, e.g. for its kernel_evaluations() and bytes_required().
   [[nodiscard]] const ConvolutionHistory& history() const noexcept { return history_; }
 

@@ -10,6 +10,11 @@
 #include <seakeep/geometry/hull_surface.hpp>
 #include <seakeep/geometry/hydrostatics.hpp>
 
+namespace seakeep {
+class StateWriter;
+class StateReader;
+}  // namespace seakeep
+
 namespace seakeep::forces {
 
 /// The paper's four computation levels (METHOD.md §6).
@@ -101,6 +106,14 @@ class ForceModel {
   virtual void set_accepted_acceleration(const Vec6& /*acceleration*/) {}
   /// Disturbance potential at the last accepted step; null when the model has none.
   [[nodiscard]] virtual const PanelPotential* panel_potential() const noexcept { return nullptr; }
+  /// Whether save_state()/restore_state() are implemented (checkpoint and restart).
+  [[nodiscard]] virtual bool supports_checkpoint() const noexcept { return false; }
+  /// Checkpoint: the hydrodynamic history after the last accept (everything the next steps read
+  /// that the constructor does not rebuild). Default: ParameterError naming the level.
+  virtual void save_state(StateWriter& out) const;
+  /// Restores save_state()'s state into a model built from the same options; the accepts and
+  /// evaluations that follow are bit for bit those of the model that saved it.
+  virtual void restore_state(StateReader& in);
 
  protected:
   ForceModel() = default;

@@ -87,6 +87,11 @@ class PotentialForceModel final : public ForceModel {
   void accept(const BodyState& state) override;
   void set_accepted_acceleration(const Vec6& acceleration) override;
   [[nodiscard]] const PanelPotential* panel_potential() const noexcept override { return &panel_; }
+  [[nodiscard]] bool supports_checkpoint() const noexcept override { return true; }
+  /// The memory projections and forces of the accepted steps, the panel values and the solver's
+  /// source-strength history (the meshes, factorisation and coefficients are rebuilt, not saved).
+  void save_state(StateWriter& out) const override;
+  void restore_state(StateReader& in) override;
 
   /// Hydrostatics of the mean wetted mesh (hull frame = earth frame at rest).
   [[nodiscard]] const geometry::Hydrostatics& mean_hydrostatics() const noexcept { return hydrostatics_; }

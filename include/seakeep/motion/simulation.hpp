@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -118,10 +119,35 @@ struct SimulationResult {
   /// Level 3: the cost of the run by part and the wetted mesh of every accepted step (empty otherwise).
   forces::BodyNonlinearProfile level3_profile;
   std::vector<forces::WettedMeshRecord> wetted_meshes;
+  /// Stopped on RunControl::stop_requested before the end (samples up to the stop step).
+  bool interrupted = false;
+  /// The step a resumed run continued after (0 for a run from t = 0): samples start at the step after it.
+  int resumed_from_step = 0;
 };
 
 /// Called once per sample as the run goes (write results as they come); may be empty.
 using SampleCallback = std::function<void(const TimeSample&)>;
+
+/// Checkpoint and restart, and a stop on request (e.g. Ctrl-C), for simulate(). Supported at
+/// levels 1–2 (forces::ForceModel::supports_checkpoint()); at other levels checkpoint_every > 0 or
+/// resume throws ParameterError naming the levels that support it, and a stop request ends the run
+/// without a checkpoint.
+struct RunControl {
+  /// Save the state after every N-th step (0: never), N ≥ 1.
+  int checkpoint_every = 0;
+  /// Receives the state after step `step` at time t, once that step's sample has been emitted: an
+  /// opaque archive (section "motion.simulation", then the force model's) that `resume` takes back.
+  std::function<void(int step, double t, const std::string& state)> on_checkpoint;
+  /// Polled after every step; true: a final checkpoint (when supported), then simulate() returns
+  /// with SimulationResult::interrupted.
+  std::function<bool()> stop_requested;
+  /// A state from on_checkpoint of a run of the same setup; null: start at t = 0. The run
+  /// continues after its step; the samples up to it are not emitted again, and the rest are bit
+  /// for bit those of the uninterrupted run (integrators are one-step: no state of their own; an
+  /// irregular sea's phases are drawn from its seed when it is built, so a rebuilt sea is the same
+  /// sea, which the state checks through the incident elevation at the step's time).
+  const std::string* resume = nullptr;
+};
 
 /// Checks the setup and derives what the run needs, without running it (throws ParameterError
 /// naming the value: Δt ≤ 0 or beyond the integrator's stability bound, duration, a speed that is
@@ -130,5 +156,8 @@ SimulationInfo check_setup(const SimulationSetup& setup);
 
 /// Runs the simulation; calls `on_sample` for t = 0 and after every step.
 SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on_sample = {});
+
+/// Runs the simulation with checkpoints, restart and stop requests (RunControl).
+SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on_sample, const RunControl& control);
 
 }  // namespace seakeep::motion

@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: Apache-2.0
+// `seakeep run --checkpoint-every N`, `--stop-after N`, Ctrl-C and `--resume` end to end: a run
+// stopped at a step drawn at random and resumed writes the same timeseries.csv, byte for byte, and
+// the same summary.json (but its wall time) as the uninterrupted run; SIGINT to the executable
+// writes a checkpoint and exits 130, and the resumed run again equals the uninterrupted one; a
+// checkpoint of another case is refused, and level 3 refuses --checkpoint-every.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <seakeep/core/error.hpp>
+#include <seakeep/core/state_archive.hpp>
+
+#include "run_case.hpp"
+
+namespace fs = std::filesystem;
+using namespace seakeep;
+
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  REQUIRE(in.good());
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("seakeep_test_ckpt_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// summary.json without its wall time (the one line that differs between two equal runs).
+std::string summary_without_wall_time(const fs::path& dir) {
+  return std::regex_replace(read_text(dir / "summary.json"), std::regex("\"wall_time_s\": [^,]*,"), "");
+}
+
+/// The Wigley hull, coarse, in a regular head wave at level `level`: 110 steps of 0.15 s.
+std::string case_text(int level, double duration) {
+  return "title = \"checkpoint\"\nlevel = " + std::to_string(level) +
+         "\n[hull]\nname = \"wigley\"\npanels_length = 8\npanels_girth = 3\n"
+         "[wave]\ntype = \"regular\"\nlength_ratio = 1.2\nsteepness = 0.04\n"
+         "[time]\ndt = 0.15\nduration = " + std::to_string(duration) + "\nramp = 5.0\n[output]\ntransient = 5.0\n";
+}
+
+fs::path write_case(const fs::path& dir, const std::string& text) {
+  const fs::path path = dir / "case.toml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+cli::RunArgs args_for(const fs::path& case_file, const fs::path& out) {
+  cli::RunArgs a;
+  a.case_file = case_file.string();
+  a.out = out.string();
+  a.progress = false;
+  a.quiet = true;
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("seakeep run: stopped at a random step and resumed, the outputs equal the uninterrupted run's",
+          "[cli][checkpoint]") {
+  const fs::path root = fresh_dir("random");
+  for (const int level : {1, 2}) {
+    const fs::path case_file = write_case(root, case_text(level, 16.5));
+    std::ostringstream log;
+    const fs::path full = root / ("full" + std::to_string(level));
+    REQUIRE(cli::run_case(args_for(case_file, full), log) == 0);
+
+    std::mt19937 draw(static_cast<unsigned>(1213 + level));
+    const int stop = std::uniform_int_distribution<int>(2, 105)(draw);
+    INFO("level " << level << ", stopped after step " << stop);
+    const fs::path part = root / ("part" + std::to_string(level));
+    cli::RunArgs first = args_for(case_file, part);
+    first.checkpoint_every = 9;
+    first.stop_after = stop;
+    REQUIRE(cli::run_case(first, log) == cli::exit_interrupted);
+    REQUIRE(fs::exists(cli::checkpoint_path(part.string())));
+    CHECK_FALSE(fs::exists(part / "summary.json"));
+    CHECK_FALSE(fs::exists(fs::path(cli::checkpoint_path(part.string()) + ".tmp")));
+    // The series so far: the header and the samples 0 … stop.
+    const std::string head = read_text(part / "timeseries.csv");
+    CHECK(std::count(head.begin(), head.end(), '\n') == stop + 2);
+    // Rows beyond the checkpoint (as a run killed later would leave) are cut back on resume.
+    std::ofstream(part / "timeseries.csv", std::ios::app) << "9,9,9\n";
+
+    cli::RunArgs second = args_for(case_file, part);
+    second.resume = true;
+    second.checkpoint_every = 9;
+    REQUIRE(cli::run_case(second, log) == 0);
+    CHECK(read_text(part / "timeseries.csv") == read_text(full / "timeseries.csv"));
+    CHECK(summary_without_wall_time(part) == summary_without_wall_time(full));
+  }
+}
+
+TEST_CASE("seakeep run --resume: a checkpoint of another case, or none, is refused; level 3 refuses checkpoints",
+          "[cli][checkpoint]") {
+  const fs::path root = fresh_dir("refuse");
+  const fs::path case_file = write_case(root, case_text(1, 6.0));
+  std::ostringstream log;
+  cli::RunArgs first = args_for(case_file, root / "out");
+  first.stop_after = 5;
+  REQUIRE(cli::run_case(first, log) == cli::exit_interrupted);
+
+  cli::RunArgs other = args_for(case_file, root / "out");
+  other.resume = true;
+  other.overrides = {"wave.steepness=0.05"};
+  CHECK_THROWS_WITH(cli::run_case(other, log), Catch::Contains("--set values differ") && Catch::Contains("without --resume"));
+  cli::RunArgs none = args_for(case_file, root / "empty");
+  none.resume = true;
+  CHECK_THROWS_AS(cli::run_case(none, log), CheckpointError);
+  // A damaged file: the header of a checkpoint and nothing else.
+  const std::string bytes = read_file_bytes(cli::checkpoint_path((root / "out").string()));
+  write_file_atomically(cli::checkpoint_path((root / "out").string()), bytes.substr(0, 40));
+  cli::RunArgs damaged = args_for(case_file, root / "out");
+  damaged.resume = true;
+  CHECK_THROWS_WITH(cli::run_case(damaged, log), Catch::Contains("truncated"));
+
+  const fs::path level3 = write_case(root, case_text(3, 6.0));
+  cli::RunArgs l3 = args_for(level3, root / "l3");
+  l3.checkpoint_every = 2;
+  CHECK_THROWS_WITH(cli::run_case(l3, log), Catch::Contains("levels 1 and 2"));
+}
+
+TEST_CASE("seakeep run: Ctrl-C (SIGINT) writes a checkpoint and exits 130; --resume completes the run", "[cli][checkpoint]") {
+  const fs::path root = fresh_dir("sigint");
+  const fs::path case_file = write_case(root, case_text(1, 60.0));  // 400 steps: a second or more, not milliseconds
+  const fs::path out = root / "out";
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const std::string c = case_file.string(), o = out.string();
+    execl(SEAKEEP_CLI_EXE, SEAKEEP_CLI_EXE, "run", c.c_str(), "--out", o.c_str(), "--quiet", "--checkpoint-every", "20",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Interrupt once the first periodic checkpoint is there (the run is under way).
+  const auto start = std::chrono::steady_clock::now();
+  while (!fs::exists(cli::checkpoint_path(out.string())) && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  REQUIRE(kill(pid, SIGINT) == 0);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK_FALSE(fs::exists(out / "summary.json"));
+
+  std::ostringstream log;
+  cli::RunArgs resume = args_for(case_file, out);
+  resume.resume = true;
+  REQUIRE(cli::run_case(resume, log) == 0);
+  cli::RunArgs full = args_for(case_file, root / "full");
+  REQUIRE(cli::run_case(full, log) == 0);
+  CHECK(read_text(out / "timeseries.csv") == read_text(root / "full" / "timeseries.csv"));
+  CHECK(summary_without_wall_time(out) == summary_without_wall_time(root / "full"));
+}
+
+TEST_CASE("docs/outputs.md documents the checkpoint flags of `seakeep run --help` and the exit status", "[cli][docs][checkpoint]") {
+  const std::string docs = read_text(fs::path(SEAKEEP_DATA_DIR) / ".." / "docs" / "outputs.md");
+  const std::string readme = read_text(fs::path(SEAKEEP_DATA_DIR) / ".." / "README.md");
+  std::string help;
+  {
+    std::FILE* pipe = popen((std::string(SEAKEEP_CLI_EXE) + " run --help").c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    char buffer[4096];
+    std::size_t got = 0;
+    while ((got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) help.append(buffer, got);
+    REQUIRE(pclose(pipe) == 0);
+  }
+  for (const char* flag : {"--checkpoint-every", "--resume", "--stop-after"}) {
+    INFO(flag);
+    CHECK(help.find(flag) != std::string::npos);
+    CHECK(docs.find(std::string("`") + flag) != std::string::npos);
+    CHECK(readme.find(flag) != std::string::npos);
+  }
+  CHECK(help.find("130") != std::string::npos);
+  CHECK(docs.find("| `" + std::to_string(cli::exit_interrupted) + "` |") != std::string::npos);
+  CHECK(docs.find("checkpoint.skc") != std::string::npos);
+  CHECK(fs::path(cli::checkpoint_path("DIR")).filename() == "checkpoint.skc");
+}
