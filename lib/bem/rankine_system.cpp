@@ -209,7 +209,9 @@ Eigen::MatrixXd RankineSystem::solve(const Eigen::MatrixXd& v, const Eigen::Matr
   return lu.solve(rhs);
 }
 
-RankineSystem assemble_rankine(const BemPanels& panels) {
+RankineSystem assemble_rankine(const BemPanels& panels) { return assemble_rankine(panels, green::builtin_green_function()); }
+
+RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenFunction& green) {
   const Index n = panels.size();
   const Index nl = panels.lid_size();
   const Index ns = n + nl;
@@ -219,33 +221,56 @@ RankineSystem assemble_rankine(const BemPanels& panels) {
   sys.normal_derivative.resize(ns, ns);
   sys.gradient_x.resize(n, ns);
   sys.lid_scale = (1.0 / panels.lid_areas.array().sqrt()).matrix();
-  constexpr double inv_4pi = 1.0 / (4.0 * pi);
-#pragma omp parallel for schedule(dynamic, 8)
+  // Field points and source panels with one global index (body, then lid): point i is the
+  // collocation point of panel i.
+  Points fields(ns, 3);
+  fields.topRows(n) = panels.collocation;
+  if (nl > 0) fields.bottomRows(nl) = panels.lid_collocation;
+  std::vector<green::SourcePanel> sources(static_cast<std::size_t>(ns));
   for (Index j = 0; j < ns; ++j) {
     const bool lid_source = j >= n;
     const geometry::PanelMesh& sm = lid_source ? panels.lid_mesh : m;
     const Index js = lid_source ? j - n : j;
-    Vec3 corners[4];
-    const int k = sm.corner_count(js);
-    for (int c = 0; c < k; ++c) corners[c] = sm.corner(js, c);
-    for (Index i = 0; i < ns; ++i) {
-      const bool lid_field = i >= n;
-      const Vec3 p = lid_field ? Vec3(panels.lid_collocation.row(i - n).transpose())
-                               : Vec3(panels.collocation.row(i).transpose());
-      const green::RankineInfluence direct =
-          i == j ? green::rankine_panel_self(corners, k) : green::rankine_panel(corners, k, p);
-      const green::RankineInfluence image = green::rankine_panel_image(corners, k, p);
-      const double phi = -inv_4pi * (direct.potential - image.potential);
-      if (lid_field) {
-        sys.normal_derivative(i, j) = sys.lid_scale[i - n] * phi;
-      } else {
-        const Vec3 ni = panels.normals.row(i).transpose();
-        sys.potential(i, j) = phi;
-        sys.normal_derivative(i, j) = (i == j ? 0.5 : 0.0) - inv_4pi * (direct.gradient - image.gradient).dot(ni);
-        sys.gradient_x(i, j) = (i == j ? 0.5 * ni.x() : 0.0) - inv_4pi * (direct.gradient.x() - image.gradient.x());
+    green::SourcePanel& s = sources[static_cast<std::size_t>(j)];
+    s.corner_count = sm.corner_count(js);
+    for (int c = 0; c < s.corner_count; ++c) s.corners[static_cast<std::size_t>(c)] = sm.corner(js, c);
+  }
+  constexpr double inv_4pi = 1.0 / (4.0 * pi);
+  const Index blocks = (ns + green_block_sources - 1) / green_block_sources;
+#pragma omp parallel
+  {
+    green::InfluenceValues values;
+#pragma omp for schedule(dynamic, 1)
+    for (Index b = 0; b < blocks; ++b) {
+      green::InfluenceBlock block;
+      block.fields = &fields;
+      block.sources = &sources;
+      block.field_begin = 0;
+      block.field_count = ns;
+      block.source_begin = b * green_block_sources;
+      block.source_count = std::min(green_block_sources, ns - block.source_begin);
+      values.resize(block.field_count, block.source_count);
+      green.influence(block, values);
+      for (Index c = 0; c < block.source_count; ++c) {
+        const Index j = block.source_begin + c;
+        for (Index i = 0; i < ns; ++i) {
+          const double phi = -inv_4pi * values.potential(i, c);
+          if (i >= n) {
+            sys.normal_derivative(i, j) = sys.lid_scale[i - n] * phi;
+          } else {
+            const Vec3 ni = panels.normals.row(i).transpose();
+            const Vec3 gradient(values.gradient_x(i, c), values.gradient_y(i, c), values.gradient_z(i, c));
+            sys.potential(i, j) = phi;
+            sys.normal_derivative(i, j) = (i == j ? 0.5 : 0.0) - inv_4pi * gradient.dot(ni);
+            sys.gradient_x(i, j) = (i == j ? 0.5 * ni.x() : 0.0) - inv_4pi * gradient.x();
+          }
+        }
       }
     }
   }
+  SEAKEEP_VERIFY(sys.potential.allFinite() && sys.normal_derivative.allFinite(),
+                 "BEM: the Green function '{}' returned influence values that are not finite (mesh '{}')", green.name(),
+                 m.source);
   sys.lu.compute(sys.normal_derivative);
   sys.rcond = sys.lu.rcond();
   if (!(sys.rcond > 1e-12)) {

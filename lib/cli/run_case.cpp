@@ -417,6 +417,11 @@ int run_case(const RunArgs& args, std::ostream& log) {
   };
   std::string resume_state;
   if (args.resume) {
+    if (!fs::exists(ckpt_path)) {
+      throw CheckpointError(fmt::format("--resume: there is no checkpoint {} (a run writes one with --checkpoint-every N "
+                                        "or when stopped by Ctrl-C; --out must name the interrupted run's folder)",
+                                        ckpt_path));
+    }
     const std::string bytes = read_file_bytes(ckpt_path);
     StateReader in(bytes, ckpt_path);
     const auto refuse = [&](const std::string& why) {

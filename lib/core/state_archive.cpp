@@ -246,7 +246,7 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
 
 std::string read_file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError(fmt::format("cannot read the checkpoint {}: no such file (write one with --checkpoint-every N)", path));
+  if (!in) throw CheckpointError(fmt::format("cannot read {}: {}", path, std::strerror(errno)));
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();

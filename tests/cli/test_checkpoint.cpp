@@ -110,7 +110,7 @@ TEST_CASE("seakeep run: stopped at a random step and resumed, the outputs equal 
   }
 }
 
-TEST_CASE("seakeep run --resume: a checkpoint of another case, or none, is refused; level 3 refuses checkpoints",
+TEST_CASE("seakeep run --resume: a checkpoint of another case, or none, is refused, and level 3 refuses checkpoints",
           "[cli][checkpoint]") {
   const fs::path root = fresh_dir("refuse");
   const fs::path case_file = write_case(root, case_text(1, 6.0));
@@ -125,7 +125,7 @@ TEST_CASE("seakeep run --resume: a checkpoint of another case, or none, is refus
   CHECK_THROWS_WITH(cli::run_case(other, log), Catch::Contains("--set values differ") && Catch::Contains("without --resume"));
   cli::RunArgs none = args_for(case_file, root / "empty");
   none.resume = true;
-  CHECK_THROWS_AS(cli::run_case(none, log), CheckpointError);
+  CHECK_THROWS_WITH(cli::run_case(none, log), Catch::Contains("there is no checkpoint") && Catch::Contains("--checkpoint-every"));
   // A damaged file: the header of a checkpoint and nothing else.
   const std::string bytes = read_file_bytes(cli::checkpoint_path((root / "out").string()));
   write_file_atomically(cli::checkpoint_path((root / "out").string()), bytes.substr(0, 40));
@@ -139,7 +139,7 @@ TEST_CASE("seakeep run --resume: a checkpoint of another case, or none, is refus
   CHECK_THROWS_WITH(cli::run_case(l3, log), Catch::Contains("levels 1 and 2"));
 }
 
-TEST_CASE("seakeep run: Ctrl-C (SIGINT) writes a checkpoint and exits 130; --resume completes the run", "[cli][checkpoint]") {
+TEST_CASE("seakeep run: Ctrl-C (SIGINT) writes a checkpoint and exits 130, and --resume completes the run", "[cli][checkpoint]") {
   const fs::path root = fresh_dir("sigint");
   const fs::path case_file = write_case(root, case_text(1, 60.0));  // 400 steps: a second or more, not milliseconds
   const fs::path out = root / "out";

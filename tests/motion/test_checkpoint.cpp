@@ -112,7 +112,7 @@ TEST_CASE("checkpoint: a run stopped at a random step and resumed equals the uni
   }
 }
 
-TEST_CASE("checkpoint: periodic checkpoints carry the step; a state of another setup is refused", "[motion][checkpoint]") {
+TEST_CASE("checkpoint: periodic checkpoints carry the step, and a state of another setup is refused", "[motion][checkpoint]") {
   const motion::SimulationSetup setup = small_setup(forces::Level::linear, false, 0.0);
   std::vector<int> steps;
   std::string state;

@@ -7,6 +7,7 @@
 
 #include <seakeep/core/types.hpp>
 #include <seakeep/geometry/panel_mesh.hpp>
+#include <seakeep/green/panel_green_function.hpp>
 
 namespace seakeep::bem {
 
@@ -112,5 +113,14 @@ struct RankineSystem {
 
 /// Assembles and factorises the Rankine system; throws seakeep::Error when A is singular.
 RankineSystem assemble_rankine(const BemPanels& panels);
+
+/// The same with the impulsive kernel `green` in place of the built-in G0 = 1/r − 1/r', asked for
+/// its influence block by block (green/panel_green_function.hpp; sources and field points are the
+/// body panels, then the lid's). With green::builtin_green_function() it is assemble_rankine(panels).
+RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenFunction& green);
+
+/// Field points × sources per block handed to a PanelGreenFunction by the assembler: every field
+/// point against this many source panels.
+inline constexpr Index green_block_sources = 16;
 
 }  // namespace seakeep::bem
