@@ -29,12 +29,13 @@ class StateWriter {
  public:
   /// Starts a named section (checked by StateReader::section, so a reader out of step fails loudly).
   void section(std::string_view name);
-  void put(std::int64_t value);
-  void put(double value);
-  void put(std::string_view text);
-  void put(const Eigen::Ref<const Eigen::MatrixXd>& matrix);
-  void put(const Eigen::Ref<const Eigen::MatrixXf>& matrix);
-  void put(const std::vector<double>& values);
+  void put(std::int64_t value);                                ///< an integer (counts, steps, enums)
+  void put(double value);                                      ///< a number, bit for bit
+  void put(std::string_view text);                             ///< a string (names, nested archives)
+  void put(const Eigen::Ref<const Eigen::MatrixXd>& matrix);  ///< a matrix or vector with its shape
+  void put(const Eigen::Ref<const Eigen::MatrixXf>& matrix);  ///< a single-precision matrix with its shape
+  void put(const std::vector<double>& values);                ///< a list of numbers
+  /// The archive so far.
   [[nodiscard]] const std::string& bytes() const noexcept { return bytes_; }
 
  private:
@@ -46,22 +47,25 @@ class StateWriter {
 /// CheckpointError naming `what` (e.g. the file) when the archive is short or out of step.
 class StateReader {
  public:
+  /// Reads `bytes` (kept by reference: they must outlive the reader); `what` names it in messages.
   StateReader(std::string_view bytes, std::string what);
   /// Reads a section marker and checks its name.
   void section(std::string_view name);
-  std::int64_t get_int();
-  double get_double();
-  std::string get_string();
-  Eigen::MatrixXd get_matrix();
-  Eigen::MatrixXf get_matrix_single();
-  std::vector<double> get_doubles();
+  std::int64_t get_int();                 ///< the next integer
+  double get_double();                    ///< the next number
+  std::string get_string();               ///< the next string
+  Eigen::MatrixXd get_matrix();           ///< the next matrix, any shape
+  Eigen::MatrixXf get_matrix_single();    ///< the next single-precision matrix
+  std::vector<double> get_doubles();      ///< the next list of numbers
   /// Reads an integer and checks it equals `expected` (`name` and both values in the message).
   void expect(std::string_view name, std::int64_t expected);
   /// Reads a double and checks it equals `expected` bit for bit.
   void expect(std::string_view name, double expected);
   /// Reads a matrix and checks its shape.
   Eigen::MatrixXd get_matrix(std::string_view name, Index rows, Index cols);
+  /// Whether every byte has been read (a longer archive is another version's).
   [[nodiscard]] bool at_end() const noexcept { return position_ == bytes_.size(); }
+  /// The name given to the constructor, for messages.
   [[nodiscard]] const std::string& what() const noexcept { return what_; }
 
  private:

@@ -91,6 +91,7 @@ class PotentialForceModel final : public ForceModel {
   /// The memory projections and forces of the accepted steps, the panel values and the solver's
   /// source-strength history (the meshes, factorisation and coefficients are rebuilt, not saved).
   void save_state(StateWriter& out) const override;
+  /// Restores save_state()'s state into a model built from the same options (ForceModel::restore_state).
   void restore_state(StateReader& in) override;
 
   /// Hydrostatics of the mean wetted mesh (hull frame = earth frame at rest).

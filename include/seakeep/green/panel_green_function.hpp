@@ -30,13 +30,15 @@ struct SourcePanel {
 struct InfluenceBlock {
   const Points* fields = nullptr;                    ///< all field points (rows), earth frame [m]
   const std::vector<SourcePanel>* sources = nullptr;  ///< all source panels
-  Index field_begin = 0;
-  Index field_count = 0;
-  Index source_begin = 0;
-  Index source_count = 0;
+  Index field_begin = 0;   ///< global index of the block's first field point
+  Index field_count = 0;   ///< field points in the block (rows of InfluenceValues)
+  Index source_begin = 0;  ///< global index of the block's first source panel
+  Index source_count = 0;  ///< source panels in the block (columns of InfluenceValues)
   /// Whether the pair (global field i, global source j) is a panel on its own centroid.
   [[nodiscard]] static constexpr bool is_self(Index i, Index j) noexcept { return i == j; }
+  /// Field point of global index i.
   [[nodiscard]] Vec3 field(Index i) const { return fields->row(i).transpose(); }
+  /// Source panel of global index j.
   [[nodiscard]] const SourcePanel& source(Index j) const { return (*sources)[static_cast<std::size_t>(j)]; }
 };
 
@@ -46,10 +48,10 @@ struct InfluenceBlock {
 /// On a panel's own centroid (InfluenceBlock::is_self) the gradient is the principal value (the
 /// in-plane limit without the jump): the assembler adds the jump ½ σ of the fluid side itself.
 struct InfluenceValues {
-  Eigen::MatrixXd potential;
-  Eigen::MatrixXd gradient_x;
-  Eigen::MatrixXd gradient_y;
-  Eigen::MatrixXd gradient_z;
+  Eigen::MatrixXd potential;   ///< ∬ G dS [m]
+  Eigen::MatrixXd gradient_x;  ///< ∂/∂x_p ∬ G dS [-]
+  Eigen::MatrixXd gradient_y;  ///< ∂/∂y_p ∬ G dS [-]
+  Eigen::MatrixXd gradient_z;  ///< ∂/∂z_p ∬ G dS [-]
   /// Sizes every matrix rows × cols (contents unspecified).
   void resize(Index rows, Index cols);
 };
@@ -78,7 +80,9 @@ class PanelGreenFunction {
 /// green/rankine.hpp; the default of bem::assemble_rankine.
 class RankineImageGreenFunction final : public PanelGreenFunction {
  public:
+  /// "rankine-image".
   [[nodiscard]] std::string_view name() const noexcept override { return "rankine-image"; }
+  /// G0 = 1/r − 1/r' over the block, rankine_panel_self on a panel's own centroid.
   void influence(const InfluenceBlock& block, InfluenceValues& out) const override;
 };
 
