@@ -6,3 +6,6 @@ find_package(benchmark REQUIRED)
 find_package(OpenMP REQUIRED)
 add_executable(bench_memory bench_memory.cpp)
 target_link_libraries(bench_memory PRIVATE seakeep::bem benchmark::benchmark OpenMP::OpenMP_CXX)
+# The influence-matrix assembly through the block Green-function interface against the per-pair loop.
+add_executable(bench_assembly bench_assembly.cpp)
+target_link_libraries(bench_assembly PRIVATE seakeep::bem benchmark::benchmark OpenMP::OpenMP_CXX)
