@@ -473,6 +473,9 @@ int run_case(const RunArgs& args, std::ostream& log) {
     series.open(series_path, std::ios::app);
     if (!series) throw Error(fmt::format("cannot write {}", series_path.string()));
   } else {
+    // A checkpoint left by an earlier run in OUT belongs to that run, not to this one.
+    fs::remove(ckpt_path);
+    fs::remove(ckpt_path + ".tmp");
     series.open(series_path);
     if (!series) throw Error(fmt::format("cannot write {}", series_path.string()));
     for (int i = 0; i < n_columns; ++i) series << (i ? "," : "") << columns[i];
@@ -650,6 +653,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
   summary.close();
   if (!summary) throw Error(fmt::format("cannot write {}", summary_tmp.string()));
   fs::rename(summary_tmp, summary_path);
+  fs::remove(ckpt_path);  // the run is complete: nothing to restart (a long run's checkpoint is large)
   std::string written = series_path.string() + ", " + (fs::path(args.out) / "summary.json").string();
   if (args.vtk_every > 0) written += fmt::format(" and {} ({} VTK steps)", pvd_path.string(), collection.size() / 2);
   progress->finish(log, written);

@@ -107,6 +107,7 @@ TEST_CASE("seakeep run: stopped at a random step and resumed, the outputs equal 
     REQUIRE(cli::run_case(second, log) == 0);
     CHECK(read_text(part / "timeseries.csv") == read_text(full / "timeseries.csv"));
     CHECK(summary_without_wall_time(part) == summary_without_wall_time(full));
+    CHECK_FALSE(fs::exists(cli::checkpoint_path(part.string())));  // a finished run leaves none
   }
 }
 
