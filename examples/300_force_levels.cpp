@@ -4,12 +4,12 @@
 // Shows: building the force model of each level through the one interface
 // (forces::make_force_model, forces::ForceModel), the accept/evaluate protocol for one step from
 // rest, and the generalised force split by physical origin. Levels 3 (body nonlinear) and 4 (body
-// exact) are not implemented yet: the model throws a ParameterError that says so, printed here.
+// exact) re-mesh the hull at every accept (level 4 below the incident wave, mapped to z = 0).
 // Run:    build/release/examples/example_300_force_levels [--smoke]
 // Prints: per level, the panels, A33∞ and C33, then the heave force [kN] and pitch moment [kN m]
 //         at t = Δt (after a 0.05 m heave step in a head wave λ/L 1.2, kA 0.08) by origin:
-//         Froude–Krylov, hydrostatic, diffraction (impulsive), memory, total; for levels 3–4 the
-//         error message.
+//         Froude–Krylov, hydrostatic, diffraction (impulsive), memory, total; an error message
+//         instead where a level cannot be built.
 #include <chrono>
 #include <cmath>
 #include <cstdio>

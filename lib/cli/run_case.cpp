@@ -436,7 +436,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
     fmt::print(log, "{}: level {}, {} wetted panels, dt {} s, {} steps, mass {:.6g} t\n", c.title.empty() ? c.source : c.title,
                c.level, info.wetted_panels, c.dt, info.steps, info.mass_properties.mass / 1000.0);
   }
-  motion::simulate(setup, on_sample);
+  const motion::SimulationResult result = motion::simulate(setup, on_sample);
   const double wall_time = progress->elapsed();
 
   // Summary: harmonics of the encounter frequency after the transient (regular waves), statistics
@@ -461,6 +461,26 @@ int run_case(const RunArgs& args, std::ostream& log) {
              probe.z(), wall_time);
   std::vector<double> height(data[0].size());
   for (std::size_t i = 0; i < height.size(); ++i) height[i] = probe_height + data[7][i];  // probe above the water when > 0
+  if (!result.wetted_meshes.empty()) {
+    // Levels 3–4: bounds of the re-panelised meshes over the run (level 4: and of its mapping to z = 0).
+    const auto& meshes = result.wetted_meshes;
+    Index lo = meshes.front().panels, hi = lo;
+    double aspect = 0.0, smallest = 1e300, turn = 0.0, ratio = 1e300, eta_lo = 1e300, eta_hi = -1e300;
+    for (const auto& m : meshes) {
+      lo = std::min(lo, m.panels);
+      hi = std::max(hi, m.panels);
+      aspect = std::max(aspect, m.max_aspect_ratio);
+      smallest = std::min(smallest, m.min_area);
+      turn = std::max(turn, m.mapping_max_turn_deg);
+      ratio = std::min(ratio, m.mapping_min_area_ratio);
+      eta_lo = std::min(eta_lo, m.elevation_min);
+      eta_hi = std::max(eta_hi, m.elevation_max);
+    }
+    fmt::print(summary,
+               "  \"wetted_meshes\": {{\"panels\": [{}, {}], \"max_aspect_ratio\": {:.6g}, \"min_area\": {:.6g}, "
+               "\"mapping_max_turn_deg\": {:.6g}, \"mapping_min_area_ratio\": {:.6g}, \"elevation_range\": [{:.6g}, {:.6g}]}},\n",
+               lo, hi, aspect, smallest, turn, ratio, eta_lo, eta_hi);
+  }
   fmt::print(summary, "  \"slams\": {},\n  \"responses\": {{\n",
              post::count_slams(data[0], height, data[11], c.g, p.length, t_start));
   for (int col = 1; col < n_columns; ++col) {

@@ -8,7 +8,9 @@
 
 #include <seakeep/core/error.hpp>
 #include <seakeep/forces/exact_wrench.hpp>
+#include <seakeep/geometry/clip.hpp>
 #include <seakeep/geometry/hydrostatics.hpp>
+#include <seakeep/green/rankine.hpp>
 
 namespace seakeep::forces {
 
@@ -45,6 +47,24 @@ void to_body(const bem::BemPanels& p, const Pose& pose, Points* points, Points* 
   }
 }
 
+/// Collocation data of the original (unmapped) wetted panels at level 4: they may lie above z = 0
+/// under a crest, which bem::prepare_panels refuses, and they are never solved on.
+bem::BemPanels original_panels(const geometry::PanelMesh& wetted) {
+  bem::BemPanels out;
+  out.mesh = geometry::full_mesh(wetted);
+  const geometry::PanelMesh& m = out.mesh;
+  out.normals = m.normals;
+  out.areas = m.areas;
+  out.collocation.resize(m.panel_count(), 3);
+  for (Index p = 0; p < m.panel_count(); ++p) {
+    Vec3 corners[4];
+    const int k = m.corner_count(p);
+    for (int c = 0; c < k; ++c) corners[c] = m.corner(p, c);
+    out.collocation.row(p) = green::panel_centroid(corners, k).transpose();
+  }
+  return out;
+}
+
 }  // namespace
 
 BodyNonlinearForceModel::BodyNonlinearForceModel(const BodyNonlinearModelOptions& options)
@@ -60,6 +80,9 @@ BodyNonlinearForceModel::BodyNonlinearForceModel(const BodyNonlinearModelOptions
                  o.near_quadrature);
   SEAKEEP_VERIFY(options.carry_neighbours >= 3 && options.carry_neighbours <= 32,
                  "level 3: carry_neighbours = {} must lie in 3..32", options.carry_neighbours);
+  SEAKEEP_VERIFY(std::isfinite(options.mapping_max_turn_deg) && options.mapping_max_turn_deg > 0.0 &&
+                     options.mapping_max_turn_deg <= 180.0,
+                 "level 4: mapping_max_turn_deg = {} must lie in (0, 180]", options.mapping_max_turn_deg);
   if (o.wave) {
     SEAKEEP_VERIFY(std::abs(o.wave->gravity() - o.g) <= 1e-9 * o.g && std::abs(o.wave->density() - o.rho) <= 1e-9 * o.rho,
                    "the wave was built with g = {}, rho = {} but the simulation uses g = {}, rho = {}",
@@ -86,18 +109,71 @@ BodyNonlinearForceModel::BodyNonlinearForceModel(const BodyNonlinearModelOptions
   }
   // A∞ of the mean hull until the first accept (the simulation's stability bound reads it).
   solver_.set_surface(mean_);
+  body_ = solver_.panels();
   g_now_ = o.mass.cog;
-  modes_ = bem::mode_normals(solver_.panels(), g_now_);
-  weights_ = (modes_.array().colwise() * solver_.panels().areas.array()).matrix();
+  modes_ = bem::mode_normals(body_, g_now_);
+  weights_ = (modes_.array().colwise() * body_.areas.array()).matrix();
   phi_inf_ = solver_.impulsive_potential(modes_);
   added_mass_ = -o.rho * weights_.transpose() * phi_inf_;
   panel_.potential = Eigen::VectorXd::Zero(n);
   panel_.dphi_dt = Eigen::VectorXd::Zero(n);
-  panel_.collocation = &solver_.panels().collocation;
-  panel_.normals = &solver_.panels().normals;
+  panel_.collocation = &body_.collocation;
+  panel_.normals = &body_.normals;
+}
+
+geometry::SurfaceElevation BodyNonlinearForceModel::mapping_surface(double t) const {
+  const waves::IncidentWave* wave = options_.common.wave.get();
+  if (!options_.body_exact || wave == nullptr) return geometry::calm_water();
+  const double shift = speed_ * t;  // the ship frame advances with the ship: x = x* + U t
+  return [wave, t, shift](double x, double y) { return wave->elevation(x + shift, y, t); };
 }
 
 BodyNonlinearForceModel::~BodyNonlinearForceModel() = default;
+
+void BodyNonlinearForceModel::check_mapping(const geometry::PanelMesh& wet, const geometry::PanelMesh& mapped,
+                                            const geometry::SurfaceElevation& eta, const BodyState& state, int step,
+                                            WettedMeshRecord* record) const {
+  double eta_min = std::numeric_limits<double>::infinity(), eta_max = -eta_min;
+  for (Index v = 0; v < wet.vertex_count(); ++v) {
+    const double e = eta(wet.vertices(v, 0), wet.vertices(v, 1));
+    eta_min = std::min(eta_min, e);
+    eta_max = std::max(eta_max, e);
+  }
+  const double limit = options_.mapping_max_turn_deg;
+  double worst_turn = 0.0, min_ratio = std::numeric_limits<double>::infinity();
+  std::vector<Index> bad;
+  for (Index p = 0; p < wet.panel_count(); ++p) {
+    const double ratio = mapped.areas[p] / wet.areas[p];
+    const double c = std::clamp(wet.normal(p).dot(mapped.normal(p)), -1.0, 1.0);
+    const double turn = std::isfinite(c) && mapped.areas[p] > 0.0 ? std::acos(c) * 180.0 / pi : 180.0;
+    worst_turn = std::max(worst_turn, turn);
+    min_ratio = std::min(min_ratio, std::isfinite(ratio) ? ratio : 0.0);
+    if (turn > limit || !(mapped.areas[p] > 0.0)) bad.push_back(p);
+  }
+  record->mapping_max_turn_deg = worst_turn;
+  record->mapping_min_area_ratio = min_ratio;
+  record->elevation_min = eta_min;
+  record->elevation_max = eta_max;
+  if (bad.empty()) return;
+  std::string list;
+  for (std::size_t k = 0; k < std::min<std::size_t>(bad.size(), 6); ++k) {
+    const Index p = bad[k];
+    list += fmt::format("{}panel {} at x = {:.3g} m, z = {:.3g} m (normal turned {:.1f}°, area ×{:.3g})",
+                        k ? "; " : "", p, wet.centroids(p, 0), wet.centroids(p, 2),
+                        std::acos(std::clamp(wet.normal(p).dot(mapped.normal(p)), -1.0, 1.0)) * 180.0 / pi,
+                        mapped.areas[p] / wet.areas[p]);
+  }
+  const std::string cause = worst_turn >= 90.0 ? "panel inversion" : "mapping distortion";
+  throw BodyExactBreakdown(
+      state.t, step, bad, cause,
+      fmt::format("level 4 stopped at t = {:.4g} s (step {}): {}: the map z -> z - eta_I turns {} of {} panels by more "
+                  "than {:.0f}° (largest {:.1f}°): {}{}; eta_I over the hull {:.3g} to {:.3g} m, heave {:.4g} m, "
+                  "pitch {:.4g}°; the mapped surface is no longer the hull's image (use level 3, a smaller wave, or "
+                  "finer girth panels near the waterline)",
+                  state.t, step, cause, bad.size(), wet.panel_count(), limit, worst_turn, list,
+                  bad.size() > 6 ? "; ..." : "", eta_min, eta_max, state.displacement[2],
+                  state.displacement[4] * 180.0 / pi));
+}
 
 Eigen::VectorXd BodyNonlinearForceModel::normal_velocity(const Points& x, const Points& n, const BodyState& state,
                                                         const Vec3& g_now) const {
@@ -129,7 +205,7 @@ Eigen::VectorXd BodyNonlinearForceModel::normal_velocity(const Points& x, const 
 Eigen::MatrixXd BodyNonlinearForceModel::known_rates(const BodyState& state) const {
   // Dv_n/Dt following a body point, less the acceleration term n·(a_G + α × r) (METHOD.md §5):
   // with Dn/Dt = Ω × n, Dr/Dt = Ω × r and the convective velocity U e_x + V of the point.
-  const bem::BemPanels& p = solver_.panels();
+  const bem::BemPanels& p = body_;
   const Vec3 v_g = state.velocity.head<3>();
   const Vec3 omega = state.velocity.tail<3>();
   const waves::IncidentWave* wave = options_.common.wave.get();
@@ -167,11 +243,24 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
   const PotentialModelOptions& o = options_.common;
   const double rho = o.rho;
 
-  // Re-panelise the hull below z = 0 at its pose (ship frame).
+  // Re-panelise the hull at its pose (ship frame) below z = 0 (level 3) or below the incident
+  // surface η_I (level 4, which then maps it to z = 0 by z → z − η_I, METHOD.md §6).
   auto start = Clock::now();
   const Pose pose = Pose::from_displacements(state.displacement, o.mass.cog);
+  const geometry::SurfaceElevation eta = mapping_surface(state.t);
   geometry::PanelisationInfo info;
-  const geometry::PanelMesh wet = geometry::panelise_below(*o.hull, geometry::calm_water(), pose, o.wetted_mesh, &info);
+  geometry::PanelMesh wet;
+  try {
+    wet = geometry::panelise_below(*o.hull, eta, pose, o.wetted_mesh, &info);
+  } catch (const ParameterError&) {
+    throw;
+  } catch (const Error& e) {
+    if (!options_.body_exact) throw;
+    throw BodyExactBreakdown(state.t, m, {}, "re-panelisation below the incident surface",
+                             fmt::format("level 4 stopped at t = {:.4g} s (step {}): the hull cannot be meshed below "
+                                         "the incident surface at heave {:.4g} m, pitch {:.4g}°: {}",
+                                         state.t, m, state.displacement[2], state.displacement[4] * 180.0 / pi, e.what()));
+  }
   WettedMeshRecord record;
   record.t = state.t;
   record.panels = wet.panel_count();
@@ -179,12 +268,24 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
   record.max_aspect_ratio = info.max_aspect_ratio;
   record.min_area = wet.areas.minCoeff();
   record.max_area = wet.areas.maxCoeff();
-  record.volume = geometry::compute_hydrostatics(wet).volume;
-  meshes_.push_back(record);
-  profile_.meshing += seconds_since(start);
-
-  solver_.set_surface(wet);
-  const bem::BemPanels& p = solver_.panels();
+  if (options_.body_exact) {
+    const geometry::PanelMesh mapped = geometry::map_to_mean_surface(wet, eta);
+    check_mapping(wet, mapped, eta, state, m, &record);
+    record.volume = geometry::volume_below(wet, eta);
+    meshes_.push_back(record);
+    profile_.meshing += seconds_since(start);
+    solver_.set_surface(mapped);
+    body_ = original_panels(wet);
+  } else {
+    record.volume = geometry::compute_hydrostatics(wet).volume;
+    meshes_.push_back(record);
+    profile_.meshing += seconds_since(start);
+    solver_.set_surface(wet);
+    body_ = solver_.panels();
+  }
+  // v_n, the modes and the pressures on the original panels; φ from the solved (mapped) ones,
+  // panel for panel (the mapping keeps the panels and their order).
+  const bem::BemPanels& p = body_;
   const Index n = p.size();
 
   start = Clock::now();
@@ -207,21 +308,28 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
   to_body(p, pose, &now.body_points, &now.body_normals);
   now.phi = sp.impulsive + sp.memory;
   if (options_.exact_rankine_carry) {
-    now.mesh = p.mesh;
+    now.mesh = solver_.panels().mesh;
     now.sigma = sp.sigma;
     now.convolution = solver_.convolution_potential();
   }
   // The earlier steps' φ and v_n at this step's body-fixed points (eq. 21 on a re-meshed hull).
   std::vector<Eigen::VectorXd> phi_then, vn_then;
   for (const Accepted& a : previous_) {
+    // x: the body-fixed points where the body was then; x_solved: where φ was solved for them then
+    // (level 4: mapped by that step's η_I; level 3: the same points).
+    const geometry::SurfaceElevation eta_then = mapping_surface(a.state.t);
     Points x(n, 3), nn(n, 3);
     for (Index i = 0; i < n; ++i) {
       x.row(i) = a.pose.apply(now.body_points.row(i).transpose()).transpose();
       nn.row(i) = (a.pose.rotation * now.body_normals.row(i).transpose()).transpose();
     }
+    Points x_solved = x;
+    if (options_.body_exact) {
+      for (Index i = 0; i < n; ++i) x_solved(i, 2) -= eta_then(x(i, 0), x(i, 1));
+    }
     Eigen::VectorXd phi;
     if (options_.exact_rankine_carry) {
-      phi = bem::rankine_potential_at(a.mesh, a.sigma, x) +
+      phi = bem::rankine_potential_at(a.mesh, a.sigma, x_solved) +
             bem::carry_to_points(a.body_points, a.body_normals, a.convolution, now.body_points, now.body_normals,
                                  options_.carry_neighbours);
     } else {
@@ -229,7 +337,7 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
                                  options_.carry_neighbours);
     }
     for (Index i = 0; i < n; ++i) {
-      if (x(i, 2) > 0.0) {  // dry then: φ = 0 (METHOD.md §5)
+      if (x_solved(i, 2) > 0.0) {  // dry then (above z = 0, level 4: above η_I): φ = 0 (METHOD.md §5)
         phi[i] = 0.0;
         ++profile_.dry_carried;
       }
@@ -300,7 +408,7 @@ ForceBreakdown BodyNonlinearForceModel::evaluate(const BodyState& state) const {
   if (o.wave) out.diffraction_impulsive = o.rho * weights_.transpose() * dphi.col(0);
   out.forward_speed = o.rho * weights_.transpose() * dphi.col(1);
   if (speed_ != 0.0) {
-    const Eigen::VectorXd vn = normal_velocity(solver_.panels().collocation, solver_.panels().normals, state, g_now_);
+    const Eigen::VectorXd vn = normal_velocity(body_.collocation, body_.normals, state, g_now_);
     out.forward_speed -= o.rho * speed_ * weights_.transpose() * solver_.impulsive_gradient_x(vn);
   }
   out.memory = memory_force(state.t);

@@ -235,12 +235,10 @@ ForceBreakdown PotentialForceModel::evaluate(const BodyState& state) const {
 }
 
 std::unique_ptr<ForceModel> make_force_model(const PotentialModelOptions& options) {
-  SEAKEEP_VERIFY(options.level != Level::body_exact,
-                 "level {} ({}) is not implemented yet: levels 1 (linear), 2 (froude_krylov) and 3 (body_nonlinear) are",
-                 static_cast<int>(options.level), to_string(options.level));
-  if (options.level == Level::body_nonlinear) {
+  if (options.level == Level::body_nonlinear || options.level == Level::body_exact) {
     BodyNonlinearModelOptions o;
     o.common = options;
+    o.body_exact = options.level == Level::body_exact;
     return std::make_unique<BodyNonlinearForceModel>(o);
   }
   return std::make_unique<PotentialForceModel>(options);

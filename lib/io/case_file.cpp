@@ -18,8 +18,8 @@ const std::vector<CaseKey>& case_keys() {
   // table, key, type, unit, default (TOML literal), default in words, valid, description
   static const std::vector<CaseKey> keys{
       {"", "title", "string", "", "\"\"", "", "any", "free text echoed in the log and in summary.json"},
-      {"", "level", "integer", "", "1", "", "1, 2, 3 (4 is accepted by the parser but refused by the run: not implemented yet)",
-       "force level of Singh & Sen (2007) §2: 1 linear, 2 Froude–Krylov and hydrostatics on the exact wetted hull, 3 body nonlinear (φ on the hull re-panelised below z = 0 every step)"},
+      {"", "level", "integer", "", "1", "", "1, 2, 3, 4",
+       "force level of Singh & Sen (2007) §2: 1 linear, 2 Froude–Krylov and hydrostatics on the exact wetted hull, 3 body nonlinear (φ on the hull re-panelised below z = 0 every step), 4 body exact (φ on the hull meshed below the incident wave and mapped to z = 0; stops with a diagnosis where the mapping breaks down)"},
       {"", "hull", "table", "", "", "", "", "[hull]: the hull and its panels"},
       {"", "loading", "table", "", "", "", "", "[loading]: mass properties (optional)"},
       {"", "speed", "table", "", "", "", "", "[speed]: forward speed (optional)"},

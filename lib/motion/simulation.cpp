@@ -53,7 +53,7 @@ std::array<HullEnd, 2> hull_ends(const geometry::PanelMesh& wetted) {
 struct Prepared {
   SimulationInfo info;
   std::unique_ptr<forces::ForceModel> model;
-  forces::BodyNonlinearForceModel* level3 = nullptr;  ///< the model at level 3
+  forces::BodyNonlinearForceModel* level3 = nullptr;  ///< the model at levels 3 and 4
   std::array<HullEnd, 2> ends{};
 };
 
@@ -64,10 +64,10 @@ Prepared prepare(const SimulationSetup& s) {
                  "simulation: duration {} s must be at least one time step (dt = {} s)", s.duration, s.dt);
   SEAKEEP_VERIFY(std::isfinite(s.speed), "simulation: forward speed {} m/s must be finite", s.speed);
   SEAKEEP_VERIFY(s.level == forces::Level::linear || s.level == forces::Level::froude_krylov ||
-                     s.level == forces::Level::body_nonlinear,
-                 "simulation: level {} ({}) is not implemented yet: levels 1 (linear), 2 (froude_krylov) and 3 "
-                 "(body_nonlinear) are",
-                 static_cast<int>(s.level), forces::to_string(s.level));
+                     s.level == forces::Level::body_nonlinear || s.level == forces::Level::body_exact,
+                 "simulation: level {} is not valid: levels 1 (linear), 2 (froude_krylov), 3 (body_nonlinear) and 4 "
+                 "(body_exact) are",
+                 static_cast<int>(s.level));
   SEAKEEP_VERIFY(std::any_of(s.free_dofs.begin(), s.free_dofs.end(), [](bool b) { return b; }),
                  "simulation: no free degree of freedom");
   SEAKEEP_VERIFY(s.g > 0.0 && s.rho > 0.0, "simulation: gravity {} and density {} must be positive", s.g, s.rho);
@@ -151,9 +151,10 @@ Prepared prepare(const SimulationSetup& s) {
     }
   }
   Index fine_panels = 0;
-  if (s.level == forces::Level::body_nonlinear) {
+  if (s.level == forces::Level::body_nonlinear || s.level == forces::Level::body_exact) {
     forces::BodyNonlinearModelOptions o3;
     o3.common = o;
+    o3.body_exact = s.level == forces::Level::body_exact;
     auto model = std::make_unique<forces::BodyNonlinearForceModel>(o3);
     p.level3 = model.get();
     fine_panels = model->fine_panels();

@@ -120,11 +120,52 @@ TEST_CASE("Level 3 Froude-Krylov and hydrostatics are level 2's at any pose", "[
   CHECK(level3.wetted_mesh().vertices.col(2).maxCoeff() < 1e-9);
 }
 
-TEST_CASE("The factory builds level 3 and refuses level 4", "[forces][level3]") {
+TEST_CASE("The factory builds levels 3 and 4", "[forces][level3][level4]") {
   forces::PotentialModelOptions o = wigley_options(0.0, 4, 0.35);
   o.level = forces::Level::body_nonlinear;
   const auto model = forces::make_force_model(o);
   CHECK(model->level() == forces::Level::body_nonlinear);
   o.level = forces::Level::body_exact;
-  CHECK_THROWS_WITH(forces::make_force_model(o), Catch::Contains("level 4 (body_exact) is not implemented"));
+  CHECK(forces::make_force_model(o)->level() == forces::Level::body_exact);
+}
+
+TEST_CASE("Level 4: the mapping turns normals no more than the wave slope, and beyond a bound the run stops with a diagnosis",
+          "[forces][level4]") {
+  // z → z − η_I(x) is a shear: a panel of normal n maps to one of normal ∝ (n_x + η_x n_z, n_y, n_z),
+  // turned by at most atan|∇η_I| = atan(kA) (4.57° at kA 0.08) for panels small against λ. Mapping
+  // alone cannot invert a panel below a non-breaking wave.
+  forces::PotentialModelOptions o = wigley_options(0.0, 4, 0.35);
+  forces::BodyNonlinearModelOptions o4;
+  o4.common = o;
+  o4.body_exact = true;
+  {
+    forces::BodyNonlinearForceModel level4(o4);
+    CHECK(level4.level() == forces::Level::body_exact);
+    level4.accept(forces::BodyState{});
+    const forces::WettedMeshRecord& r = level4.meshes().back();
+    INFO("largest normal turn " << r.mapping_max_turn_deg << "°, smallest area ratio " << r.mapping_min_area_ratio
+                                << ", η_I over the hull " << r.elevation_min << " to " << r.elevation_max << " m");
+    CHECK(r.mapping_max_turn_deg > 1.0);
+    CHECK(r.mapping_max_turn_deg <= std::atan(0.08) * 180.0 / pi * 1.02);
+    CHECK(r.mapping_min_area_ratio > 0.99);
+    CHECK(r.elevation_max - r.elevation_min > 0.5);
+    // The solved (mapped) mesh lies below z = 0; the original one reaches above it under the crest.
+    CHECK(level4.solved_mesh().vertices.col(2).maxCoeff() < 1e-9);
+    CHECK(level4.wetted_mesh().vertices.col(2).maxCoeff() > 0.1);
+  }
+  o4.mapping_max_turn_deg = 1.0;
+  forces::BodyNonlinearForceModel strict(o4);
+  try {
+    strict.accept(forces::BodyState{});
+    FAIL("no breakdown reported");
+  } catch (const forces::BodyExactBreakdown& e) {
+    INFO(e.what());
+    CHECK(e.time() == 0.0);
+    CHECK(e.step() == 0);
+    CHECK(e.cause() == "mapping distortion");
+    CHECK_FALSE(e.panels().empty());
+    CHECK_THAT(e.what(), Catch::Contains("level 4 stopped at t = 0 s (step 0)") && Catch::Contains("panel "));
+  }
+  o4.mapping_max_turn_deg = 0.0;
+  CHECK_THROWS_WITH(forces::BodyNonlinearForceModel(o4), Catch::Contains("mapping_max_turn_deg = 0 must lie in (0, 180]"));
 }

@@ -51,8 +51,11 @@ TEST_CASE("Simulation input errors name the value", "[motion][errors]") {
   s.speed = std::nan("");
   CHECK_THROWS_WITH(motion::check_setup(s), Catch::Contains("forward speed nan m/s must be finite"));
   s = hemisphere_setup();
+  s.level = static_cast<forces::Level>(5);
+  CHECK_THROWS_WITH(motion::check_setup(s), Catch::Contains("level 5 is not valid"));
+  s = hemisphere_setup();
   s.level = forces::Level::body_exact;
-  CHECK_THROWS_WITH(motion::check_setup(s), Catch::Contains("level 4 (body_exact) is not implemented"));
+  CHECK_NOTHROW(motion::check_setup(s));
   s = hemisphere_setup();
   s.free_dofs = {};
   CHECK_THROWS_WITH(motion::check_setup(s), Catch::Contains("no free degree of freedom"));

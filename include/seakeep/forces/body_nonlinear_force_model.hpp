@@ -5,10 +5,16 @@
 /// surface at every accepted step (bem::BodyNonlinearSolver: memory over the past surfaces at their
 /// past positions, all transient coefficients recomputed); Froude–Krylov and hydrostatics as at
 /// level 2, exactly over the instantaneous hull under the incident wave (forces/exact_wrench.hpp).
+/// Level 4, body exact (Fig. 4, METHOD.md §6), is the same model with another surface provider:
+/// the hull is meshed below the incident surface η_I(x, y, t) and mapped to z = 0 by z → z − η_I
+/// (geometry::map_to_mean_surface); φ is solved on the mapped panels (memory over the past mapped
+/// surfaces), the body condition and the pressures are taken on the original panels.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <seakeep/bem/body_nonlinear_solver.hpp>
+#include <seakeep/core/error.hpp>
 #include <seakeep/forces/force_model.hpp>
 #include <seakeep/forces/potential_force_model.hpp>
 #include <seakeep/geometry/panelise.hpp>
@@ -45,6 +51,31 @@ struct BodyNonlinearModelOptions {
   bool exact_rankine_carry = true;
   /// Neighbours of the local linear fit that carries φ to body-fixed points (bem::carry_to_points).
   int carry_neighbours = 6;
+  /// Level 4 (body exact): mesh below the incident surface η_I and solve on the mapped panels.
+  bool body_exact = false;
+  /// Level 4: the run stops (BodyExactBreakdown) when a mapped panel's normal makes more than this
+  /// angle with its original panel's [deg] (180: inversion only). The mapping shears each panel by
+  /// the change of η_I across it; the mapped panel turns by about atan(|∇η_I| · its height / its
+  /// width) and inverts beyond 90°.
+  double mapping_max_turn_deg = 60.0;
+};
+
+/// Level 4 broke down: the mapped surface is not a usable boundary (METHOD.md §6; the paper's level
+/// 4 broke down for the Wigley hull at λ/L 2, kA 0.08). Names the time, the step, the offending
+/// panels (indices of that step's wetted mesh) and the cause; `seakeep run` treats it as a stopped
+/// run (a DivergenceError: exit status 4).
+class BodyExactBreakdown final : public DivergenceError {
+ public:
+  BodyExactBreakdown(double time, int step, std::vector<Index> panels, std::string cause, const std::string& what)
+      : DivergenceError(time, step, what), panels_(std::move(panels)), cause_(std::move(cause)) {}
+  /// Panels of the wetted mesh at that step where the cause was found.
+  [[nodiscard]] const std::vector<Index>& panels() const noexcept { return panels_; }
+  /// A short name of the cause ("panel inversion", "mapping distortion", "hull emergence", ...).
+  [[nodiscard]] const std::string& cause() const noexcept { return cause_; }
+
+ private:
+  std::vector<Index> panels_;
+  std::string cause_;
 };
 
 /// One accepted step's wetted mesh, for bounds over a run.
@@ -55,7 +86,14 @@ struct WettedMeshRecord {
   double max_aspect_ratio = 0.0;  ///< of the quadrilaterals (geometry::PanelisationInfo)
   double min_area = 0.0;          ///< [m²]
   double max_area = 0.0;          ///< [m²]
-  double volume = 0.0;            ///< displaced volume below z = 0 [m³]
+  double volume = 0.0;            ///< displaced volume below z = 0 (level 4: below η_I) [m³]
+  /// Level 4: the largest angle between a mapped panel's normal and its original's [deg], the
+  /// smallest ratio of mapped to original area, and the range of η_I over the wetted hull [m]
+  /// (zero at level 3).
+  double mapping_max_turn_deg = 0.0;
+  double mapping_min_area_ratio = 1.0;
+  double elevation_min = 0.0;
+  double elevation_max = 0.0;
 };
 
 /// Wall-clock seconds by part, summed over the run, and counts.
@@ -101,7 +139,9 @@ class BodyNonlinearForceModel final : public ForceModel {
   explicit BodyNonlinearForceModel(const BodyNonlinearModelOptions& options);
   ~BodyNonlinearForceModel() override;
 
-  [[nodiscard]] Level level() const noexcept override { return Level::body_nonlinear; }
+  [[nodiscard]] Level level() const noexcept override {
+    return options_.body_exact ? Level::body_exact : Level::body_nonlinear;
+  }
   /// A∞ of the last accepted step's mesh about its G (of the mean mesh before the first accept).
   [[nodiscard]] const Mat6& impulsive_added_mass() const noexcept override { return added_mass_; }
   [[nodiscard]] const Mat6& restoring() const noexcept override { return restoring_; }
@@ -115,8 +155,11 @@ class BodyNonlinearForceModel final : public ForceModel {
   [[nodiscard]] const geometry::Hydrostatics& mean_hydrostatics() const noexcept { return hydrostatics_; }
   /// The mean wetted mesh (the hull at rest below z = 0, the options' panelisation).
   [[nodiscard]] const geometry::PanelMesh& mean_wetted_mesh() const noexcept { return mean_; }
-  /// The wetted mesh of the last accepted step (ship frame).
-  [[nodiscard]] const geometry::PanelMesh& wetted_mesh() const noexcept { return solver_.panels().mesh; }
+  /// The wetted mesh of the last accepted step (ship frame): the hull below z = 0 at level 3, below
+  /// η_I at level 4 (the original panels, on which v_n and the pressures are taken).
+  [[nodiscard]] const geometry::PanelMesh& wetted_mesh() const noexcept { return body_.mesh; }
+  /// The mesh φ is solved on: the wetted mesh at level 3, its map to z = 0 at level 4.
+  [[nodiscard]] const geometry::PanelMesh& solved_mesh() const noexcept { return solver_.panels().mesh; }
   [[nodiscard]] Index fine_panels() const noexcept { return fine_.panel_count(); }
   [[nodiscard]] const Vec6& rest_residual() const noexcept { return rest_residual_; }
   /// One record per accepted step.
@@ -133,6 +176,14 @@ class BodyNonlinearForceModel final : public ForceModel {
   /// The non-acceleration terms of Dv_n/Dt at the current panels: incident (column 0) and the
   /// rotation of the normals (column 1), for a state.
   [[nodiscard]] Eigen::MatrixXd known_rates(const BodyState& state) const;
+  /// The surface φ's mesh is cut and mapped by at time t, ship frame: η_I(x + U t, y, t) at level 4
+  /// with a wave, z = 0 otherwise.
+  [[nodiscard]] geometry::SurfaceElevation mapping_surface(double t) const;
+  /// Level 4: the mapped panels against the original ones (turn of the normal, area ratio) into
+  /// `record`; throws BodyExactBreakdown where a panel turns beyond the options' bound or collapses.
+  void check_mapping(const geometry::PanelMesh& wet, const geometry::PanelMesh& mapped,
+                     const geometry::SurfaceElevation& eta, const BodyState& state, int step,
+                     WettedMeshRecord* record) const;
 
   struct Accepted {
     Pose pose;
@@ -141,7 +192,7 @@ class BodyNonlinearForceModel final : public ForceModel {
     Points body_points;   ///< collocation points, body frame
     Points body_normals;  ///< normals, body frame
     Eigen::VectorXd phi;  ///< φ on those points
-    geometry::PanelMesh mesh;     ///< the step's wetted mesh (ship frame at its time)
+    geometry::PanelMesh mesh;     ///< the step's solved mesh (ship frame at its time; mapped at level 4)
     Eigen::VectorXd sigma;        ///< its source strengths
     Eigen::VectorXd convolution;  ///< the convolution (Gf_t memory-sum) part of φ at its points
   };
@@ -151,6 +202,8 @@ class BodyNonlinearForceModel final : public ForceModel {
   double speed_;
   std::unique_ptr<green::TransientKernelTable> table_;
   bem::BodyNonlinearSolver solver_;
+  /// The original panels of the last accepted step (level 3: the solver's; level 4: below η_I).
+  bem::BemPanels body_;
   geometry::PanelMesh mean_;
   geometry::Hydrostatics hydrostatics_;
   geometry::PanelMesh fine_;
