@@ -212,6 +212,7 @@ TEST_CASE("timeseries.csv and summary.json are what docs/outputs.md says", "[cli
   }
   std::set<std::string> documented_top;
   for (const auto& k : documented("summary.json")) documented_top.insert(k);
+  documented_top.erase("wetted_meshes");  // levels 3-4 only (the run below is level 1)
   std::set<std::string> documented_regular;
   for (const auto& k : documented("Response entries, regular waves")) documented_regular.insert(k);
   CHECK(top == documented_top);
@@ -239,6 +240,26 @@ TEST_CASE("timeseries.csv and summary.json are what docs/outputs.md says", "[cli
     top_irregular.insert((*it)[1]);
   }
   CHECK(top_irregular == documented_top);
+}
+
+TEST_CASE("run at level 4 (body exact) writes the re-panelised and mapped mesh bounds into summary.json", "[cli][level4]") {
+  const fs::path dir = fresh_dir("level4");
+  REQUIRE(run_tiny(dir, "--quiet --set level=4 --set time.dt=0.3 --set time.duration=15") == 0);
+  const std::string summary = read_text(dir / "out" / "summary.json");
+  CHECK(summary.find("\"level\": 4,") != std::string::npos);
+  const std::regex bounds("\"wetted_meshes\": \\{\"panels\": \\[([0-9]+), ([0-9]+)\\], \"max_aspect_ratio\": [0-9.e+-]+, "
+                          "\"min_area\": [0-9.e+-]+, \"mapping_max_turn_deg\": ([0-9.e+-]+), \"mapping_min_area_ratio\": "
+                          "([0-9.e+-]+), \"elevation_range\": \\[([0-9.e+-]+), ([0-9.e+-]+)\\]\\}");
+  std::smatch m;
+  REQUIRE(std::regex_search(summary, m, bounds));
+  INFO(m[0].str());
+  CHECK(std::stoi(m[1].str()) > 0);
+  // The wave of the tiny case (kA 0.04, ramped in over 5 s): the map turns normals by at most atan(kA).
+  CHECK(std::stod(m[3].str()) > 0.1);
+  CHECK(std::stod(m[3].str()) <= std::atan(0.04) * 180.0 / M_PI * 1.02);
+  CHECK(std::stod(m[4].str()) > 0.99);
+  CHECK(std::stod(m[5].str()) < 0.0);
+  CHECK(std::stod(m[6].str()) > 0.0);
 }
 
 TEST_CASE("run on a stderr that is not a terminal prints no bar, only the opening and summary lines", "[cli]") {
