@@ -168,3 +168,12 @@ TEST_CASE("Level 4 agrees with level 1 at kA = 0.001 (Wigley, λ/L 1.2, head sea
   spec.fk_subdivision = 2;
   test::compare_levels(spec, true, forces::Level::body_exact);
 }
+
+TEST_CASE("Level 4 agrees with level 1 at kA = 0.001 and Fn 0.2 without the steady disturbance (m-terms kept)",
+          "[.][motion][level4]") {
+  // Level 3's hidden Fn 0.2 comparison at level 4 (128 panels, T_e/32; about a minute on 2 cores).
+  test::RunSpec spec;
+  spec.froude = 0.2;
+  spec.steady = false;
+  test::compare_levels(spec, true, forces::Level::body_exact);
+}
