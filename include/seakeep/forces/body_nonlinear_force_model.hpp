@@ -130,6 +130,10 @@ struct BodyNonlinearProfile {
 /// flow U n_x at speed, large and varying fast near the ends) plus its convolution part carried by a
 /// local linear fit (bem::carry_to_points), φ = 0 at points that were above z = 0 then (the paper's
 /// rule); v_n evaluated exactly there. On an unchanged mesh the bracket is level 1's ∂φ_mem/∂t to rounding.
+/// Level 4 (options.body_exact): the mesh is the hull below η_I; φ, σ and the Rankine system live on its
+/// map to z = 0 (panel for panel), v_n, the modes, A∞ and the pressures on the original panels; an
+/// earlier step's φ is evaluated at the body-fixed points mapped by that step's own η_I (dry above η_I).
+/// The ∂/∂x of the speed terms is the mapped solution's (the map's ∂η_I/∂x ∂/∂z correction is not applied).
 /// Not included (second order, left for later): −V·∇φ of the body's own velocity in eq. (20) and
 /// the quadratic ½|∇φ|² of eq. (15); the waterline line integral sees the stream U only.
 /// The forward_speed entry of ForceBreakdown holds, at level 3, also the rotation-of-normal terms
