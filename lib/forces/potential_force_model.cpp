@@ -302,12 +302,10 @@ void PotentialForceModel::restore_state(StateReader& in) {
 }
 
 std::unique_ptr<ForceModel> make_force_model(const PotentialModelOptions& options) {
-  SEAKEEP_VERIFY(options.level != Level::body_exact,
-                 "level {} ({}) is not implemented yet: levels 1 (linear), 2 (froude_krylov) and 3 (body_nonlinear) are",
-                 static_cast<int>(options.level), to_string(options.level));
-  if (options.level == Level::body_nonlinear) {
+  if (options.level == Level::body_nonlinear || options.level == Level::body_exact) {
     BodyNonlinearModelOptions o;
     o.common = options;
+    o.body_exact = options.level == Level::body_exact;
     return std::make_unique<BodyNonlinearForceModel>(o);
   }
   return std::make_unique<PotentialForceModel>(options);
