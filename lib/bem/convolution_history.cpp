@@ -5,15 +5,6 @@
 #include <array>
 #include <cmath>
 
-#ifdef _OPENMP
-#include <omp.h>
-#else
-namespace {
-int omp_get_num_threads() { return 1; }
-int omp_get_thread_num() { return 0; }
-}  // namespace
-#endif
-
 #include <seakeep/core/error.hpp>
 #include <seakeep/geometry/clip.hpp>
 #include <seakeep/green/transient.hpp>
@@ -403,8 +394,11 @@ void MemoryConvolution::far_part(int block_start) {
     return;
   }
   // Cached: compute any missing lag first (serially; compute() is parallel inside), then split
-  // the lags over the threads, each with its own partial sums (Eigen's products run
-  // single-threaded inside the parallel region), added in thread order (reproducible).
+  // the lags into a fixed number of chunks of consecutive lags, each summed in lag order into its
+  // own partial sums by one thread (Eigen's products run single-threaded inside the parallel
+  // region), the chunks then added in chunk order. The chunks do not depend on the thread count, so
+  // neither does the rounding: 1, 2 or 16 threads give bit-identical sums. (Per-thread partial sums,
+  // as before, grouped the lags by thread: 1 and 2 threads differed from the 10th digit at Fn 0.2.)
   for (int lag = 1; lag <= max_lag; ++lag) {
     if (single) {
       (void)history_.coefficients_single(MemoryKind::normal, lag);
@@ -412,15 +406,16 @@ void MemoryConvolution::far_part(int block_start) {
       (void)history_.coefficients(MemoryKind::normal, lag);
     }
   }
-  std::vector<std::array<Eigen::MatrixXd, 3>> local;
-#pragma omp parallel
-  {
-#pragma omp single
-    local.resize(static_cast<std::size_t>(omp_get_num_threads()));
-    std::array<Eigen::MatrixXd, 3>& mine = local[static_cast<std::size_t>(omp_get_thread_num())];
+  constexpr int lag_chunks = 16;
+  const auto chunk_begin = [&](int c) { return 1 + static_cast<int>((static_cast<long long>(c) * max_lag) / lag_chunks); };
+  std::array<std::array<Eigen::MatrixXd, 3>, lag_chunks> local;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int c = 0; c < lag_chunks; ++c) {
+    const int first = chunk_begin(c), last = chunk_begin(c + 1);  // lags [first, last)
+    if (first >= last) continue;
+    std::array<Eigen::MatrixXd, 3>& mine = local[static_cast<std::size_t>(c)];
     for (MemoryKind k : kinds_) mine[static_cast<std::size_t>(k)] = Eigen::MatrixXd::Zero(history_.rows(k), width);
-#pragma omp for schedule(static)
-    for (int lag = 1; lag <= max_lag; ++lag) {
+    for (int lag = first; lag < last; ++lag) {
       int lo = 0, hi = 0;
       range(lag, lo, hi);
       if (lo >= hi) continue;
@@ -432,7 +427,9 @@ void MemoryConvolution::far_part(int block_start) {
     }
   }
   for (const auto& mine : local) {
-    for (MemoryKind k : kinds_) partial_[static_cast<std::size_t>(k)].leftCols(width) += mine[static_cast<std::size_t>(k)];
+    for (MemoryKind k : kinds_) {
+      if (mine[static_cast<std::size_t>(k)].size() > 0) partial_[static_cast<std::size_t>(k)].leftCols(width) += mine[static_cast<std::size_t>(k)];
+    }
   }
 }
 

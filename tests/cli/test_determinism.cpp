@@ -22,7 +22,9 @@
 #include <seakeep/core/constants.hpp>
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/motion/simulation.hpp>
+#include <seakeep/waves/airy.hpp>
 #include <seakeep/waves/irregular_sea.hpp>
+#include <seakeep/waves/ramped_wave.hpp>
 #include <seakeep/waves/spectrum.hpp>
 
 namespace fs = std::filesystem;
@@ -93,6 +95,38 @@ std::vector<motion::TimeSample> simulate_small(int threads) {
   s.wave = std::make_shared<waves::IrregularSea>(*spectrum, sea);
   s.dt = 0.1;
   s.duration = 4.0;
+  s.wetted_mesh = {16, 4};
+  s.fk_mesh = {16, 8};
+  std::vector<motion::TimeSample> samples;
+  motion::simulate(s, [&](const motion::TimeSample& t) {
+    motion::TimeSample copy = t;
+    copy.panel_potential = nullptr;
+    samples.push_back(copy);
+  });
+  omp_set_num_threads(omp_get_num_procs());
+  return samples;
+}
+
+// The Fn 0.2 main-job case (examples/cases/fig06: Wigley, head regular waves λ/L 1.2, kA 0.08, 12 s
+// ramp), coarsened to 16 × 4 panels per side and shortened (the blocked memory sum of 32 steps runs
+// its parallel far part at steps 32 and 64, over 31 and 63 lags).
+const std::vector<std::string> small_forward = {"time.duration=8.0", "output.transient=0", "hull.panels_length=16",
+                                                 "hull.panels_girth=4"};
+
+/// The in-process twin of small_forward, full precision.
+std::vector<motion::TimeSample> simulate_forward(int threads) {
+  omp_set_num_threads(threads);
+  motion::SimulationSetup s;
+  s.hull = std::make_shared<geometry::WigleyHull>();
+  const double length = s.hull->particulars().length;
+  const double lambda = 1.2 * length;
+  waves::LinearWaveOptions opt;
+  opt.heading = pi;
+  const auto airy = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(0.08 * lambda / (2.0 * pi), lambda, 0.0, opt));
+  s.wave = std::make_shared<waves::RampedWave>(airy, 12.0);
+  s.speed = 0.2 * std::sqrt(default_gravity * length);
+  s.dt = 0.1;
+  s.duration = 8.0;
   s.wetted_mesh = {16, 4};
   s.fk_mesh = {16, 8};
   std::vector<motion::TimeSample> samples;
@@ -198,4 +232,54 @@ TEST_CASE("seakeep run refuses a convolution history over the memory budget befo
   CHECK(err.find("budget of 4096.0 MiB") != std::string::npos);
   CHECK_FALSE(fs::exists(out / "run" / "timeseries.csv"));  // refused before the run wrote anything
   CHECK(seconds < 60.0);  // the check comes before the O(N²) assembly and the time loop
+}
+
+// Forward speed (the Fn 0.2 main-job case): the memory sum's parallel far part used to add per-thread
+// partial sums, so its grouping of the lags (and the rounding) followed the thread count: here the
+// displacements of 1 and 2 threads differed by 3e-16 of their scale from step 39 on, and the printed
+// rvel2 column of `seakeep run` (a difference quotient) from its 10th digit at t = 11.6 s. The lags
+// are now summed in fixed chunks added in chunk order, whatever the threads
+// (bem/convolution_history.cpp): the runs are bit-identical, which is asserted beside the 1e-12.
+TEST_CASE("simulate at Fn 0.2: 1 and 2 OpenMP threads agree to 1e-12 relative at full precision",
+          "[cli][determinism]") {
+  const auto serial = simulate_forward(1);
+  const auto parallel = simulate_forward(2);
+  REQUIRE(serial.size() == 81);
+  REQUIRE(parallel.size() == serial.size());
+  double largest = 0.0;
+  for (int dof : {2, 4}) {
+    std::vector<double> a, b, va, vb, fa, fb, ma, mb;
+    for (std::size_t i = 0; i < serial.size(); ++i) {
+      a.push_back(serial[i].displacement[dof]);
+      b.push_back(parallel[i].displacement[dof]);
+      va.push_back(serial[i].velocity[dof]);
+      vb.push_back(parallel[i].velocity[dof]);
+      fa.push_back(serial[i].acceleration[dof]);
+      fb.push_back(parallel[i].acceleration[dof]);
+      ma.push_back(serial[i].forces.memory[dof]);
+      mb.push_back(parallel[i].forces.memory[dof]);
+      largest = std::max(largest, std::abs(a.back()));
+    }
+    INFO("dof " << dof);
+    CHECK(channel_mismatch(a, b) <= 1e-12);
+    CHECK(channel_mismatch(va, vb) <= 1e-12);
+    CHECK(channel_mismatch(fa, fb) <= 1e-12);
+    CHECK(channel_mismatch(ma, mb) <= 1e-12);
+    CHECK(a == b);  // bit for bit
+    CHECK(fa == fb);
+  }
+  CHECK(largest > 1e-4);  // the hull moves (metres, radians): the comparison is not of zeros
+}
+
+TEST_CASE("seakeep run at Fn 0.2: the same timeseries.csv run to run and with 1 and 2 threads",
+          "[cli][determinism]") {
+  const fs::path one = scratch("forward_1"), two = scratch("forward_2"), again = scratch("forward_2_again");
+  const std::string case_name = "fig06_wigley_fn020_wl12_ka008.toml";
+  REQUIRE(run_cli(case_name, small_forward, one, 1) == 0);
+  REQUIRE(run_cli(case_name, small_forward, two, 2) == 0);
+  REQUIRE(run_cli(case_name, small_forward, again, 2) == 0);
+  const std::string a = slurp(one / "timeseries.csv"), b = slurp(two / "timeseries.csv");
+  REQUIRE(csv_values(a).size() == 81);
+  CHECK(b == slurp(again / "timeseries.csv"));
+  CHECK(a == b);  // bit-identical, not only to 1e-12: the sums no longer depend on the thread count
 }
