@@ -7,6 +7,7 @@
 
 #include <seakeep/core/constants.hpp>
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/green/rankine.hpp>
 
 namespace seakeep::bem {
@@ -209,6 +210,50 @@ Eigen::MatrixXd RankineSystem::solve(const Eigen::MatrixXd& v, const Eigen::Matr
   return lu.solve(rhs);
 }
 
+namespace {
+
+/// The watchdog's diagnosis of a singular influence matrix: a pair of panels that share their
+/// collocation point (duplicated or overlapping panels: two equal columns), else the source panel
+/// of the smallest pivot of the LU factorisation (the column closest to the others' span).
+SingularSystemError singular_system_error(const BemPanels& panels, const RankineSystem& sys) {
+  const Index n = panels.size();
+  const geometry::PanelMesh& m = panels.mesh;
+  double size = 0.0;
+  for (Index p = 0; p < n; ++p) size = std::max(size, std::sqrt(m.areas[p]));
+  const double tolerance = 1e-6 * size;
+  for (Index i = 0; i < n; ++i) {
+    for (Index j = i + 1; j < n; ++j) {
+      if ((panels.collocation.row(i) - panels.collocation.row(j)).norm() > tolerance) continue;
+      const Vec3 c = panels.collocation.row(i).transpose();
+      return SingularSystemError(
+          0.0, 0, static_cast<long>(j),  sys.rcond,
+          fmt::format("BEM: the influence matrix of mesh '{}' ({} panels) is singular (reciprocal condition {:.3g}, "
+                      "the limit is 1e-12): panels {} and {} have the same collocation point ({:.6g}, {:.6g}, {:.6g}) m, "
+                      "a duplicated or overlapping panel; remove the duplicate from the mesh (or merge the overlapping "
+                      "surfaces) and run again",
+                      m.source, n, sys.rcond, i, j, c.x(), c.y(), c.z()));
+    }
+  }
+  const auto& lu = sys.lu.matrixLU();
+  Index worst = 0;
+  for (Index k = 1; k < lu.rows(); ++k) {
+    if (std::abs(lu(k, k)) < std::abs(lu(worst, worst))) worst = k;
+  }
+  const bool lid = worst >= n;
+  const Index panel = lid ? worst - n : worst;
+  const Vec3 c = lid ? Vec3(panels.lid_collocation.row(panel).transpose()) : Vec3(panels.collocation.row(panel).transpose());
+  return SingularSystemError(
+      0.0, 0, static_cast<long>(worst), sys.rcond,
+      fmt::format("BEM: the influence matrix of mesh '{}' ({} panels{}) is singular or ill-conditioned (reciprocal "
+                  "condition {:.3g}, the limit is 1e-12); the smallest pivot ({:.3g}) is at {} panel {} (collocation "
+                  "point ({:.6g}, {:.6g}, {:.6g}) m): likely degenerate, folded or overlapping panels there; check the "
+                  "mesh near that point (seakeep mesh ... --vtk) or use another panel count",
+                  m.source, n, panels.lid_size() > 0 ? fmt::format(", {} on the lid", panels.lid_size()) : std::string(),
+                  sys.rcond, lu(worst, worst), lid ? "lid" : "hull", panel, c.x(), c.y(), c.z()));
+}
+
+}  // namespace
+
 RankineSystem assemble_rankine(const BemPanels& panels) {
   const Index n = panels.size();
   const Index nl = panels.lid_size();
@@ -248,11 +293,7 @@ RankineSystem assemble_rankine(const BemPanels& panels) {
   }
   sys.lu.compute(sys.normal_derivative);
   sys.rcond = sys.lu.rcond();
-  if (!(sys.rcond > 1e-12)) {
-    throw Error(fmt::format(
-        "BEM: the influence matrix of mesh '{}' is singular (reciprocal condition {:.3g}); check for "
-        "duplicated or overlapping panels", m.source, sys.rcond));
-  }
+  if (!(sys.rcond > 1e-12)) throw singular_system_error(panels, sys);
   return sys;
 }
 

@@ -18,6 +18,7 @@
 #include <seakeep/bem/irregular_frequency.hpp>
 #include <seakeep/bem/radiation.hpp>
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/core/progress.hpp>
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/hydrostatics.hpp>
@@ -484,11 +485,13 @@ int run(int argc, char** argv) {
 #endif
     if (*green) return run_green_eval(std::cin, std::cout, std::cerr, green_g);
   } catch (const seakeep::DivergenceError& e) {
+    // The watchdog: 4, or 6 (singular influence matrix), 7 (wetted surface lost); docs/robustness.md.
     std::cerr << "seakeep: stopped: " << e.what() << "\n";
-    return 4;
+    return seakeep::exit_status(e);
   } catch (const seakeep::Error& e) {
+    // 2, or 8 (a wave that did not converge), 9 (over the memory budget).
     std::cerr << "seakeep: error: " << e.what() << "\n";
-    return 2;
+    return seakeep::exit_status(e);
   } catch (const std::exception& e) {
     std::cerr << "seakeep: internal error: " << e.what() << "\n";
     return 3;

@@ -28,6 +28,7 @@
 #include <seakeep/motion/simulation.hpp>
 #include <seakeep/post/analysis.hpp>
 #include <seakeep/waves/airy.hpp>
+#include <seakeep/waves/fenton.hpp>
 #include <seakeep/waves/irregular_sea.hpp>
 #include <seakeep/waves/ramped_wave.hpp>
 #include <seakeep/waves/spectrum.hpp>
@@ -178,7 +179,7 @@ std::shared_ptr<const waves::IncidentWave> make_wave(const io::Case& c, double l
   opt.gravity = c.g;
   opt.density = c.rho;
   std::shared_ptr<const waves::IncidentWave> wave;
-  if (c.wave.type == "regular") {
+  if (c.wave.type == "regular" || c.wave.type == "fenton") {
     double lambda = 0.0;
     if (c.wave.length_ratio) lambda = *c.wave.length_ratio * length;
     if (c.wave.length) lambda = *c.wave.length;
@@ -190,7 +191,25 @@ std::shared_ptr<const waves::IncidentWave> make_wave(const io::Case& c, double l
     *omega = std::sqrt(c.g * *k);
     const double amplitude = c.wave.amplitude ? *c.wave.amplitude : *c.wave.steepness / *k;
     SEAKEEP_VERIFY(amplitude >= 0.0, "{}: wave amplitude {} m must not be negative", c.source, amplitude);
-    wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(amplitude, lambda, 0.0, opt));
+    if (c.wave.type == "fenton") {
+      // The steady nonlinear wave of height H = 2A (throws WaveConvergenceError when it does not converge).
+      waves::FentonParameters f;
+      f.height = 2.0 * amplitude;
+      if (c.wave.period) {
+        f.period = *c.wave.period;
+      } else {
+        f.length = lambda;
+      }
+      f.heading = opt.heading;
+      f.gravity = c.g;
+      f.density = c.rho;
+      auto fenton = std::make_shared<waves::FentonWave>(f);
+      *k = fenton->wavenumber();
+      *omega = 2.0 * pi / fenton->period();
+      wave = fenton;
+    } else {
+      wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(amplitude, lambda, 0.0, opt));
+    }
   } else {
     const auto spectrum = waves::make_spectrum(
         c.wave.type, {c.wave.significant_height, c.wave.type == "ittc" ? c.wave.mean_period : c.wave.peak_period, c.wave.gamma});

@@ -967,8 +967,8 @@ CaseStatus finish_case(const Plan& plan, std::size_t index, int wait_status) {
     how = fmt::format("exit status {}", code);
     if (code == 0) status = fs::exists(dir / "summary.json") ? CaseStatus::ok : CaseStatus::failed;
     if (code == 0 && status != CaseStatus::ok) how += ", but no summary.json";
-    if (code == 2) status = CaseStatus::error;
-    if (code == 4) status = CaseStatus::stopped;
+    if (code == 2 || code == 8 || code == 9) status = CaseStatus::error;  // input, wave, memory budget
+    if (code == 4 || code == 6 || code == 7) status = CaseStatus::stopped;  // the watchdog (docs/robustness.md)
   } else if (WIFSIGNALED(wait_status)) {
     how = fmt::format("killed by signal {} ({})", WTERMSIG(wait_status), strsignal(WTERMSIG(wait_status)));
   } else {

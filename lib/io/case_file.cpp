@@ -50,7 +50,8 @@ const std::vector<CaseKey>& case_keys() {
       {"speed", "m_per_s", "number", "m/s", "", "zero speed", "finite",
        "forward speed U; give this or froude, not both (forward speed: see the note below)"},
 
-      {"wave", "type", "string", "", "\"regular\"", "", "regular, ittc, jonswap, none", "none: calm water (free decay)"},
+      {"wave", "type", "string", "", "\"regular\"", "", "regular, fenton, ittc, jonswap, none",
+       "none: calm water (free decay); fenton: the steady nonlinear wave of height 2A (Rienecker & Fenton, 20 terms, deep water), given as a regular wave"},
       {"wave", "length_ratio", "number", "", "", "regular: one of length_ratio, length, period is required", "> 0",
        "regular: wave length over hull length λ/L"},
       {"wave", "length", "number", "m", "", "see length_ratio", "> 0", "regular: wave length λ"},
@@ -278,7 +279,7 @@ Case interpret(toml::table& root, const std::string& source, const std::vector<s
   c.speed = r.number("speed", "m_per_s");
   if (c.froude && c.speed) r.fail(r.node("speed", "m_per_s"), "give speed.froude or speed.m_per_s, not both");
   WaveSpec& w = c.wave;
-  if (auto v = r.string("wave", "type", {"regular", "ittc", "jonswap", "none"})) w.type = *v;
+  if (auto v = r.string("wave", "type", {"regular", "fenton", "ittc", "jonswap", "none"})) w.type = *v;
   w.length_ratio = r.number("wave", "length_ratio", true);
   w.length = r.number("wave", "length", true);
   w.period = r.number("wave", "period", true);
@@ -291,7 +292,7 @@ Case interpret(toml::table& root, const std::string& source, const std::vector<s
   if (auto v = r.integer("wave", "components")) w.components = static_cast<int>(*v);
   if (auto v = r.integer("wave", "seed")) w.seed = static_cast<unsigned long long>(*v);
   if (auto v = r.number("wave", "heading_deg")) w.heading_deg = *v;
-  if (w.type == "regular") {
+  if (w.type == "regular" || w.type == "fenton") {
     const int given = (w.length_ratio ? 1 : 0) + (w.length ? 1 : 0) + (w.period ? 1 : 0);
     if (given != 1) r.fail(root.get("wave"), "a regular wave needs exactly one of wave.length_ratio (λ/L), wave.length [m], wave.period [s]");
     if ((w.steepness ? 1 : 0) + (w.amplitude ? 1 : 0) != 1) r.fail(root.get("wave"), "a regular wave needs exactly one of wave.steepness (kA) or wave.amplitude [m]");

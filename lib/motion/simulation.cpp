@@ -10,6 +10,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/forces/body_nonlinear_force_model.hpp>
 #include <seakeep/forces/potential_force_model.hpp>
 #include <seakeep/geometry/hydrostatics.hpp>
@@ -55,7 +56,44 @@ struct Prepared {
   std::unique_ptr<forces::ForceModel> model;
   forces::BodyNonlinearForceModel* level3 = nullptr;  ///< the model at level 3
   std::array<HullEnd, 2> ends{};
+  Points deck_vertices;  ///< levels 2–3: the hull to the deck, for the wetted-surface watchdog
 };
+
+/// The wetted-surface watchdog (levels 2–3): the hull's vertices to the deck at the body's pose
+/// against the incident surface. None below it: the wetted surface has vanished (the hull left the
+/// water); all below: it has no waterline (the deck is under water). Empty when neither.
+std::string wetted_surface_fault(const Points& deck, const Vec6& displacement, const Vec3& cog,
+                                 const waves::IncidentWave* wave, double speed, double t) {
+  if (deck.rows() == 0) return {};
+  const Pose pose = Pose::from_displacements(displacement, cog);
+  Index below = 0;
+  double lowest = INFINITY, highest = -INFINITY;  // clearance z − η of the vertices
+  for (Index v = 0; v < deck.rows(); ++v) {
+    const Vec3 x = pose.apply(deck.row(v).transpose());
+    const double eta = wave != nullptr ? wave->elevation(x.x() + speed * t, x.y(), t) : 0.0;
+    const double clearance = x.z() - eta;
+    if (clearance < 0.0) ++below;
+    lowest = std::min(lowest, clearance);
+    highest = std::max(highest, clearance);
+  }
+  const std::string pose_text = fmt::format("heave {:.4g} m, roll {:.4g} rad, pitch {:.4g} rad", displacement[2],
+                                            displacement[3], displacement[4]);
+  if (below == 0) {
+    return fmt::format("the wetted surface has vanished: the whole hull is out of the water (its lowest point {:.4g} m "
+                       "above the surface; {}); likely a motion or a wave too large for the hull (a resonance, an "
+                       "initial state far from equilibrium, a wave higher than the draft): use a smaller wave or "
+                       "initial state, check the mass and the inertia, or a smaller dt",
+                       lowest, pose_text);
+  }
+  if (below == deck.rows()) {
+    return fmt::format("the wetted surface has lost its waterline: the whole hull to the deck is under water (its "
+                       "highest point {:.4g} m below the surface; {}); the levels need a surface-piercing hull: use a "
+                       "smaller wave or initial state, check the mass (heavier than the displacement?) and the "
+                       "freeboard of the hull, or a smaller dt",
+                       -highest, pose_text);
+  }
+  return {};
+}
 
 Prepared prepare(const SimulationSetup& s) {
   SEAKEEP_VERIFY(s.hull != nullptr, "simulation: no hull");
@@ -121,6 +159,11 @@ Prepared prepare(const SimulationSetup& s) {
 
   Prepared p;
   p.ends = hull_ends(mean);
+  if (s.level != forces::Level::linear) {
+    geometry::PanelisationOptions deck = s.fk_mesh;
+    deck.half = false;
+    p.deck_vertices = geometry::panelise_to_deck(*s.hull, deck).vertices;
+  }
   // Level 1 is linear about the mean hull: refuse an incident wave whose troughs uncover the keel at
   // the bow and the stern at the same time (the hull would hang in the air at both ends); one end
   // alone is a notice (a transom or a forefoot emerging is what slam statistics count).
@@ -285,14 +328,49 @@ SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on
                                         k < 3 ? "m" : "rad", likely));
     }
   };
-  system.accept(0.0, y);
+  // Levels 2–3: the wetted surface at a state; a step that fails inside the force model (the clip
+  // of a hull out of the water throws) is diagnosed at the states it was heading for.
+  auto wetted_watchdog = [&](const Vec6& displacement, int step, double t) {
+    const std::string fault = wetted_surface_fault(p.deck_vertices, displacement, cog, setup.wave.get(), setup.speed, t);
+    if (fault.empty()) return;
+    throw WettedSurfaceError(t, step, fmt::format("simulation stopped at t = {:.6g} s (step {}, dt = {} s, level {}): {}; "
+                                                  "the results up to the previous step are written",
+                                                  t, step, setup.dt, static_cast<int>(setup.level), fault));
+  };
+  auto guarded = [&](int step, double t, const auto& work) {
+    try {
+      work();
+    } catch (const SingularSystemError& e) {
+      // Level 3 re-assembles the influence matrix of the re-panelised hull every step.
+      if (e.step() > 0) throw;
+      throw SingularSystemError(t, step, e.panel(), e.rcond(),
+                                fmt::format("simulation stopped at t = {:.6g} s (step {}, dt = {} s): {}", t, step,
+                                            setup.dt, e.what()));
+    } catch (const DivergenceError&) {
+      throw;
+    } catch (const Error&) {
+      if (p.deck_vertices.rows() == 0) throw;
+      for (double ahead : {0.5, 1.0, 1.5, 2.0}) {
+        const Vec6 predicted = y.head<6>() + ahead * setup.dt * y.tail<6>();
+        wetted_watchdog(predicted, step, t);
+      }
+      throw;
+    }
+  };
+  guarded(0, 0.0, [&] {
+    wetted_watchdog(y.head<6>(), 0, 0.0);
+    system.accept(0.0, y);
+  });
   emit(0.0);
   for (int n = 0; n < p.info.steps; ++n) {
     const double t = n * setup.dt;
-    integrator->step(system, t, setup.dt, y);
     const double t1 = (n + 1) * setup.dt;
-    watchdog(n + 1, t1);
-    system.accept(t1, y);
+    guarded(n + 1, t1, [&] {
+      integrator->step(system, t, setup.dt, y);
+      watchdog(n + 1, t1);
+      wetted_watchdog(y.head<6>(), n + 1, t1);
+      system.accept(t1, y);
+    });
     check_forces_finite(system.accepted_forces().total(), n + 1, t1);
     emit(t1);
     if (setup.progress) setup.progress("simulation", static_cast<double>(n + 1) / p.info.steps);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Rienecker & Fenton (1981) / Fenton (1988) Fourier approximation of steady waves; the equations
 // are listed in include/seakeep/waves/fenton.hpp.
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/waves/fenton.hpp>
 
 #include <algorithm>
@@ -256,7 +257,7 @@ FentonWave::FentonWave(const FentonParameters& parameters) : params_(parameters)
     if (!its) {
       if (++halvings > 8) {
         const double lam = 2.0 * pi / (prob.k0 * prob.scale(x_prev));
-        throw ConvergenceError(fmt::format(
+        throw WaveConvergenceError(fmt::format(
             "FentonWave: Newton's method did not converge at height {:.6g} m (target H = {:.6g} m, "
             "N = {} Fourier terms); the last converged height was {:.6g} m; the breaking limit for "
             "the length {:.6g} m reached there is H_max = {:.6g} m (Fenton 1990). Try more height "
