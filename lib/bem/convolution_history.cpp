@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/geometry/clip.hpp>
 #include <seakeep/green/transient.hpp>
 
@@ -72,12 +73,40 @@ ConvolutionHistory::ConvolutionHistory(const BemPanels& panels, const HistoryOpt
   const bool single = options.storage == CoefficientStorage::single_precision;
   const std::size_t held = options.cache ? static_cast<std::size_t>(options.steps) : 1;
   bytes_required_ = (n * ns * (moving ? 2 : 1) + ns * ns) * (single ? sizeof(float) : sizeof(double)) * held;
-  if (bytes_required_ > options.memory_budget_bytes) {
-    throw ParameterError(fmt::format(
-        "convolution history: {} panels ({} on the lid) × {} steps need {:.1f} MiB of memory coefficients, "
-        "over the budget of {:.1f} MiB; use fewer panels, a larger time step or a shorter duration, or raise "
-        "the budget", ns, ns - n, options.steps, static_cast<double>(bytes_required_) / 1048576.0,
-        static_cast<double>(options.memory_budget_bytes) / 1048576.0));
+  // The rest of what a run of this history holds, for one right-hand side (TransientSolver): the
+  // influence matrices with their LU factors (2 N·sources + 2 sources² doubles), the weighted source
+  // strengths of every step (sources × (steps + 1), double and, with single storage, float), and
+  // the memory sum's block partial sums (the block and its 16 chunks, 3 kinds).
+  const auto steps_held = static_cast<std::size_t>(options.steps) + 1;
+  const auto block = static_cast<std::size_t>(options.block_size);
+  const std::size_t kind_rows = n * (moving ? 2 : 1) + ns;
+  bytes_solver_ = (2 * n * ns + 2 * ns * ns) * sizeof(double) +
+                  ns * steps_held * (sizeof(double) + (single ? sizeof(float) : 0)) +
+                  17 * kind_rows * block * sizeof(double);
+  if (bytes_required_ + bytes_solver_ > options.memory_budget_bytes) {
+    const double mib = 1048576.0;
+    const std::size_t per_step = bytes_required_ / held;
+    const std::string fit =
+        bytes_solver_ >= options.memory_budget_bytes
+            ? std::string("even the influence matrices do not fit: use fewer panels")
+            : fmt::format(
+                  "to fit: a record of at most {} steps ({:.6g} s at dt = {} s) with these panels, or at most about {} "
+                  "panels for this record{}",
+                  options.cache ? (options.memory_budget_bytes - bytes_solver_) / std::max<std::size_t>(per_step, 1) : 0,
+                  static_cast<double>(options.cache ? (options.memory_budget_bytes - bytes_solver_) / std::max<std::size_t>(per_step, 1) : 0) * options.dt,
+                  options.dt,
+                  static_cast<std::size_t>(static_cast<double>(ns) *
+                                           std::sqrt(static_cast<double>(options.memory_budget_bytes) /
+                                                     static_cast<double>(bytes_required_ + bytes_solver_))),
+                  single ? "" : fmt::format(", or single-precision storage (history {:.1f} MiB)", 0.5 * static_cast<double>(bytes_required_) / mib));
+    throw ResourceError(fmt::format(
+        "convolution history: {} panels ({} on the lid) × {} steps need {:.1f} MiB of memory coefficients ({} "
+        "matrices a step in {} precision) and {:.1f} MiB for the influence matrices and the memory sum, {:.1f} MiB in "
+        "all, over the budget of {:.1f} MiB; {}; or raise the budget",
+        ns, ns - n, options.steps, static_cast<double>(bytes_required_) / mib, moving ? 3 : 2,
+        single ? "single" : "double", static_cast<double>(bytes_solver_) / mib,
+        static_cast<double>(bytes_required_ + bytes_solver_) / mib,
+        static_cast<double>(options.memory_budget_bytes) / mib, fit));
   }
   const std::size_t slots = options.cache ? static_cast<std::size_t>(options.steps) + 1 : 1;
   for (int k = 0; k < (moving ? 3 : 2); ++k) {

@@ -212,28 +212,35 @@ Eigen::MatrixXd RankineSystem::solve(const Eigen::MatrixXd& v, const Eigen::Matr
 
 namespace {
 
-/// The watchdog's diagnosis of a singular influence matrix: a pair of panels that share their
-/// collocation point (duplicated or overlapping panels: two equal columns), else the source panel
-/// of the smallest pivot of the LU factorisation (the column closest to the others' span).
-SingularSystemError singular_system_error(const BemPanels& panels, const RankineSystem& sys) {
+/// A pair of panels that share their collocation point (a duplicated or overlapping panel): the
+/// collocation scheme still gives an invertible matrix (only the diagonal carries the ½ jump) but
+/// a meaningless one, two nearly equal rows and columns; found before the factorisation.
+void check_duplicate_panels(const BemPanels& panels) {
   const Index n = panels.size();
   const geometry::PanelMesh& m = panels.mesh;
   double size = 0.0;
   for (Index p = 0; p < n; ++p) size = std::max(size, std::sqrt(m.areas[p]));
-  const double tolerance = 1e-6 * size;
+  const double tolerance2 = std::pow(1e-9 * size, 2);
   for (Index i = 0; i < n; ++i) {
     for (Index j = i + 1; j < n; ++j) {
-      if ((panels.collocation.row(i) - panels.collocation.row(j)).norm() > tolerance) continue;
+      if ((panels.collocation.row(i) - panels.collocation.row(j)).squaredNorm() > tolerance2) continue;
       const Vec3 c = panels.collocation.row(i).transpose();
-      return SingularSystemError(
-          0.0, 0, static_cast<long>(j),  sys.rcond,
-          fmt::format("BEM: the influence matrix of mesh '{}' ({} panels) is singular (reciprocal condition {:.3g}, "
-                      "the limit is 1e-12): panels {} and {} have the same collocation point ({:.6g}, {:.6g}, {:.6g}) m, "
-                      "a duplicated or overlapping panel; remove the duplicate from the mesh (or merge the overlapping "
-                      "surfaces) and run again",
-                      m.source, n, sys.rcond, i, j, c.x(), c.y(), c.z()));
+      throw SingularSystemError(
+          0.0, 0, static_cast<long>(j), 0.0,
+          fmt::format("BEM: the influence matrix of mesh '{}' ({} panels) is singular in effect: panels {} and {} have "
+                      "the same collocation point ({:.6g}, {:.6g}, {:.6g}) m, a duplicated or overlapping panel (two "
+                      "nearly equal rows and columns, two strengths for one panel); remove the duplicate from the mesh "
+                      "(or merge the overlapping surfaces) and run again",
+                      m.source, n, i, j, c.x(), c.y(), c.z()));
     }
   }
+}
+
+/// The watchdog's diagnosis of a singular or ill-conditioned influence matrix: the source panel of
+/// the smallest pivot of the LU factorisation (the column closest to the others' span).
+SingularSystemError singular_system_error(const BemPanels& panels, const RankineSystem& sys) {
+  const Index n = panels.size();
+  const geometry::PanelMesh& m = panels.mesh;
   const auto& lu = sys.lu.matrixLU();
   Index worst = 0;
   for (Index k = 1; k < lu.rows(); ++k) {
@@ -291,6 +298,7 @@ RankineSystem assemble_rankine(const BemPanels& panels) {
       }
     }
   }
+  check_duplicate_panels(panels);
   sys.lu.compute(sys.normal_derivative);
   sys.rcond = sys.lu.rcond();
   if (!(sys.rcond > 1e-12)) throw singular_system_error(panels, sys);

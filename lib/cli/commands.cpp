@@ -446,6 +446,11 @@ int run(int argc, char** argv) {
                       "every N steps (and at t = 0) write the wetted hull (pressure, phi, wet/dry) and the incident "
                       "wave patch as .vtp files under OUT/vtk/, listed in the ParaView collection OUT/run.pvd")
       ->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--memory-limit", run_args.memory_limit,
+                      "memory the run may take, e.g. 8G or 512M (default: 90 % of MemAvailable); a run that would not fit "
+                      "is refused before it starts, with the numbers (exit status 9)");
+  run_cmd->add_flag("--single-storage", run_args.single_storage,
+                    "keep the memory coefficients in single precision: half the history's memory, memory sums to ~1e-6");
   run_cmd->add_flag("--quiet", run_args.quiet, "no progress bar and no opening line: only the final summary line on stderr");
 
   SweepArgs sweep_args;

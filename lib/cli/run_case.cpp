@@ -21,6 +21,7 @@
 #include <seakeep/core/constants.hpp>
 #include <seakeep/core/error.hpp>
 #include <seakeep/core/progress.hpp>
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/geometry/offsets_hull.hpp>
 #include <seakeep/geometry/panel_mesh.hpp>
 #include <seakeep/geometry/panelise.hpp>
@@ -291,7 +292,19 @@ int run_case(const RunArgs& args, std::ostream& log) {
                  "every step); run without --vtk-every or with --set level=1 or 2",
                  c.level);
 
-  const motion::SimulationInfo info = motion::check_setup(setup);
+  // The memory budget (issue 8): the run's history and matrices are sized against it in check_setup,
+  // before the assembly and before any output; a refusal names the budget's source.
+  const MemoryBudget budget = memory_budget(args.memory_limit);
+  setup.memory_budget_bytes = budget.bytes;
+  if (args.single_storage) setup.history_storage = bem::CoefficientStorage::single_precision;
+  const motion::SimulationInfo info = [&] {
+    try {
+      return motion::check_setup(setup);
+    } catch (const ResourceError& e) {
+      throw ResourceError(fmt::format("{}: {} (the budget: {}; single-precision storage: --single-storage)", c.source, e.what(),
+                                      budget.source));
+    }
+  }();
   // The bar only where someone watches it: a terminal, and not --quiet.
   auto progress = std::make_shared<RunProgress>(args.progress && !args.quiet && isatty(STDERR_FILENO) == 1,
                                                 info.steps, c.duration);

@@ -2,6 +2,7 @@
 #pragma once
 // `seakeep run CASE.toml [--set key=value ...] [--out DIR] [--vtk-every N] [--quiet]`: one simulation
 // from a case file.
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -17,7 +18,20 @@ struct RunArgs {
   /// Every N steps (and at t = 0) write the wetted hull and the incident-wave patch as VTK XML
   /// PolyData files under OUT/vtk/, listed in the ParaView collection OUT/run.pvd; 0: none.
   int vtk_every = 0;
+  /// Memory budget of the run, e.g. "8G", "512M", "1.5GiB" or bytes; empty: 90 % of MemAvailable in
+  /// /proc/meminfo (4 GiB where that cannot be read). A run that would not fit is refused up front.
+  std::string memory_limit;
+  /// Keep the memory coefficients in single precision (half the memory; memory sums to ~1e-6).
+  bool single_storage = false;
 };
+
+/// The budget `seakeep run` uses [bytes] and where it came from (for the message of a refused run):
+/// --memory-limit parsed (ParameterError naming the value when malformed), else 90 % of MemAvailable.
+struct MemoryBudget {
+  std::size_t bytes = 0;
+  std::string source;
+};
+MemoryBudget memory_budget(const std::string& memory_limit);
 
 /// The columns of OUT/timeseries.csv, in order (docs/outputs.md).
 const std::vector<std::string>& timeseries_columns();

@@ -48,6 +48,7 @@ PotentialForceModel::PotentialForceModel(const PotentialModelOptions& options)
   history.steps = options.steps;
   history.g = options.g;
   history.memory_budget_bytes = options.memory_budget_bytes;
+  history.storage = options.history_storage;
   history.kernel_table = table_.get();
   history.speed = speed_;
   history.waterline_integral = options.waterline_integral;

@@ -152,6 +152,7 @@ Prepared prepare(const SimulationSetup& s) {
   o.fk_mesh = s.fk_mesh;
   o.fk_subdivision = s.fk_subdivision;
   o.memory_budget_bytes = s.memory_budget_bytes;
+  o.history_storage = s.history_storage;
   o.speed = s.speed;
   o.steady_disturbance = s.steady_disturbance;
   o.m_terms = s.m_terms;

@@ -49,10 +49,10 @@ fs::path scratch(const std::string& name) {
 
 /// Runs `seakeep run` on examples/cases/<case_name> with the overrides; returns the exit status.
 int run_cli(const std::string& case_name, const std::vector<std::string>& overrides, const fs::path& out,
-            int threads) {
+            int threads, const std::string& options = "") {
   fs::create_directories(out);
   std::string command = "OMP_NUM_THREADS=" + std::to_string(threads) + " \"" + SEAKEEP_CLI_EXE + "\" run \"" +
-                        source_dir + "/examples/cases/" + case_name + "\"";
+                        source_dir + "/examples/cases/" + case_name + "\" " + options;
   for (const auto& o : overrides) command += " --set " + o;
   command += " --out \"" + out.string() + "\" 2> \"" + (out / "stderr.txt").string() + "\"";
   const int status = std::system(command.c_str());
@@ -214,22 +214,25 @@ TEST_CASE("simulate: 1 and 2 OpenMP threads agree to 1e-12 relative at full prec
 }
 
 // Limits (issue 8): a run whose convolution history does not fit the memory budget is refused
-// before any work, with the numbers. There is no case key for the budget (the run uses
-// SimulationSetup's default, 4 GiB), so the case asks for more than that: fig06 (Wigley, 30 × 8
-// panels per side, 480 in all) at rest for 2000 s at dt 0.1 s: 20000 steps, about 70 GB.
+// before any work, with the numbers. fig06 (Wigley, 30 × 8 panels per side, 480 in all) at rest
+// for 2000 s at dt 0.1 s: 20000 steps, about 70 GB, against a budget of 4 GiB.
 TEST_CASE("seakeep run refuses a convolution history over the memory budget before it starts",
           "[cli][limits]") {
   const fs::path out = scratch("over_budget");
   const auto start = std::chrono::steady_clock::now();
-  const int status = run_cli("fig06_wigley_fn020_wl12_ka008.toml", {"time.duration=2000", "speed.froude=0", "hull.panels_length=30", "hull.panels_girth=8"}, out / "run", 2);
+  const int status = run_cli("fig06_wigley_fn020_wl12_ka008.toml",
+                             {"time.duration=2000", "speed.froude=0", "hull.panels_length=30", "hull.panels_girth=8"},
+                             out / "run", 2, "--memory-limit 4G");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string err = slurp(out / "run" / "stderr.txt");
   INFO(err);
-  CHECK(status == 2);  // a seakeep::Error, not a crash or the OOM killer
+  CHECK(status == 9);  // seakeep::ResourceError, not a crash or the OOM killer
   CHECK(err.find("convolution history") != std::string::npos);
   CHECK(err.find("480 panels") != std::string::npos);
   CHECK(err.find("steps need") != std::string::npos);
   CHECK(err.find("budget of 4096.0 MiB") != std::string::npos);
+  CHECK(err.find("--memory-limit 4G") != std::string::npos);  // where the budget came from
+  CHECK(err.find("a record of at most") != std::string::npos);
   CHECK_FALSE(fs::exists(out / "run" / "timeseries.csv"));  // refused before the run wrote anything
   CHECK(seconds < 60.0);  // the check comes before the O(N²) assembly and the time loop
 }

@@ -145,6 +145,11 @@ class ConvolutionHistory {
   /// Bytes the coefficients take when every lag the run needs is held (all of them with the cache,
   /// one without), in the chosen precision.
   [[nodiscard]] std::size_t bytes_required() const noexcept { return bytes_required_; }
+  /// Bytes the rest of a run of this history holds (influence matrices and their LU factors, the
+  /// weighted source strengths, the memory sum's partial sums), for one right-hand side. The
+  /// constructor refuses (seakeep::ResourceError, with the numbers and what would fit) a history
+  /// whose bytes_required() + bytes_solver() exceed HistoryOptions::memory_budget_bytes.
+  [[nodiscard]] std::size_t bytes_solver() const noexcept { return bytes_solver_; }
   [[nodiscard]] const HistoryOptions& options() const noexcept { return options_; }
   /// Switches to the tabulated kernel (owned by the caller) before any coefficient is computed;
   /// ParameterError once a lag has been computed (the history must not mix kernels).
@@ -163,6 +168,7 @@ class ConvolutionHistory {
   const BemPanels& panels_;
   HistoryOptions options_;
   std::size_t bytes_required_ = 0;
+  std::size_t bytes_solver_ = 0;
   std::size_t evaluations_ = 0;
   /// Coefficients by kind (normal, potential, gradient_x) and slot, in the storage precision.
   std::array<std::vector<Eigen::MatrixXd>, 3> double_;

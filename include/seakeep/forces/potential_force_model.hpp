@@ -30,6 +30,8 @@ struct PotentialModelOptions {
   /// level 2, of the mean wetted mesh at level 1.
   int fk_subdivision = 4;
   std::size_t memory_budget_bytes = std::size_t{4} << 30;
+  /// Precision of the cached memory coefficients (bem::HistoryOptions::storage; single: half the memory).
+  bem::CoefficientStorage history_storage = bem::CoefficientStorage::double_precision;
   /// Level 2: largest |heave-force residual| at rest, as a fraction of the weight, accepted before
   /// the mass is refused as not floating at ξ = 0 (the residual is subtracted either way).
   double rest_residual_tolerance = 0.05;

@@ -66,7 +66,13 @@ struct SimulationSetup {
   int fk_subdivision = 4;
   double g = default_gravity;
   double rho = default_sea_water_density;
-  std::size_t memory_budget_bytes = std::size_t{4} << 30;  ///< for the cached convolution history
+  /// Memory the run may take [bytes]: the cached convolution history, the influence matrices and the
+  /// memory sum (levels 1–2; bem::ConvolutionHistory::bytes_solver()), or the level-3 history; a run
+  /// over it is refused by check_setup() with a seakeep::ResourceError, before the assembly.
+  std::size_t memory_budget_bytes = std::size_t{4} << 30;
+  /// Levels 1–2: precision of the cached memory coefficients (single: half the memory, memory sums
+  /// to ~1e-6 relative).
+  bem::CoefficientStorage history_storage = bem::CoefficientStorage::double_precision;
   ProgressReporter progress;                   ///< optional
   /// Level 1 keeps the mean wetted hull even when the motions take the bow or stern out of the
   /// water (the relative motion beyond the keel: Ochi's slam criterion counts these events). By
