@@ -92,6 +92,19 @@ TEST_CASE("watchdog: a duplicated panel makes the influence matrix singular in e
     CHECK(what.find("remove the duplicate") != std::string::npos);
     CHECK(exit_status(e) == 6);
   }
+  // A copy lifted 1e-8 m off the panel along its normal: the condition estimate does not see it
+  // (0.35), the collocation check does.
+  Points lifted(wigley.vertex_count() + 4, 3);
+  lifted.topRows(wigley.vertex_count()) = wigley.vertices;
+  geometry::PanelIndices overlapping = panels;
+  for (int c = 0; c < 4; ++c) {
+    const Index v = wigley.vertex_count() + c;
+    const int corner = wigley.panels(5, c < wigley.corner_count(5) ? c : 0);
+    lifted.row(v) = wigley.vertices.row(corner) + 1e-8 * wigley.normal(5).transpose();
+    overlapping(n, c) = c < wigley.corner_count(5) ? static_cast<int>(v) : -1;
+  }
+  const bem::BemPanels near_copy = bem::prepare_panels(geometry::make_mesh(lifted, overlapping, "wigley, lifted copy"));
+  CHECK_THROWS_AS(bem::assemble_rankine(near_copy), SingularSystemError);
   // The undoubled mesh is well conditioned: the check does not fire on a good mesh.
   const bem::RankineSystem good = bem::assemble_rankine(bem::prepare_panels(wigley));
   CHECK(good.rcond > 1e-4);
