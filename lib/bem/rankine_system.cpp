@@ -7,6 +7,7 @@
 
 #include <seakeep/core/constants.hpp>
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/green/rankine.hpp>
 
 namespace seakeep::bem {
@@ -209,6 +210,58 @@ Eigen::MatrixXd RankineSystem::solve(const Eigen::MatrixXd& v, const Eigen::Matr
   return lu.solve(rhs);
 }
 
+namespace {
+
+/// A pair of panels that share their collocation point (a duplicated or overlapping panel): the
+/// collocation scheme still gives an invertible matrix (only the diagonal carries the ½ jump) but
+/// a meaningless one, two nearly equal rows and columns; found before the factorisation.
+void check_duplicate_panels(const BemPanels& panels) {
+  const Index n = panels.size();
+  const geometry::PanelMesh& m = panels.mesh;
+  // Within 1e-6 of the smaller panel's size: a copy displaced by 1e-8 m off a 10 m panel is
+  // caught (the condition estimate stays at 0.35 for it), distinct slivers of a clipped hull are not.
+  const Eigen::ArrayXd size = m.areas.array().sqrt();
+  for (Index i = 0; i < n; ++i) {
+    for (Index j = i + 1; j < n; ++j) {
+      const double tolerance = 1e-6 * std::min(size[i], size[j]);
+      if ((panels.collocation.row(i) - panels.collocation.row(j)).squaredNorm() > tolerance * tolerance) continue;
+      const Vec3 c = panels.collocation.row(i).transpose();
+      throw SingularSystemError(
+          0.0, 0, static_cast<long>(j), 0.0,
+          fmt::format("BEM: the influence matrix of mesh '{}' ({} panels) is singular in effect: panels {} and {} have "
+                      "the same collocation point ({:.6g}, {:.6g}, {:.6g}) m, a duplicated or overlapping panel (two "
+                      "nearly equal rows and columns, two strengths for one panel); remove the duplicate from the mesh "
+                      "(or merge the overlapping surfaces) and run again",
+                      m.source, n, i, j, c.x(), c.y(), c.z()));
+    }
+  }
+}
+
+/// The watchdog's diagnosis of a singular or ill-conditioned influence matrix: the source panel of
+/// the smallest pivot of the LU factorisation (the column closest to the others' span).
+SingularSystemError singular_system_error(const BemPanels& panels, const RankineSystem& sys) {
+  const Index n = panels.size();
+  const geometry::PanelMesh& m = panels.mesh;
+  const auto& lu = sys.lu.matrixLU();
+  Index worst = 0;
+  for (Index k = 1; k < lu.rows(); ++k) {
+    if (std::abs(lu(k, k)) < std::abs(lu(worst, worst))) worst = k;
+  }
+  const bool lid = worst >= n;
+  const Index panel = lid ? worst - n : worst;
+  const Vec3 c = lid ? Vec3(panels.lid_collocation.row(panel).transpose()) : Vec3(panels.collocation.row(panel).transpose());
+  return SingularSystemError(
+      0.0, 0, static_cast<long>(worst), sys.rcond,
+      fmt::format("BEM: the influence matrix of mesh '{}' ({} panels{}) is singular or ill-conditioned (reciprocal "
+                  "condition {:.3g}, the limit is 1e-12); the smallest pivot ({:.3g}) is at {} panel {} (collocation "
+                  "point ({:.6g}, {:.6g}, {:.6g}) m): likely degenerate, folded or overlapping panels there; check the "
+                  "mesh near that point (seakeep mesh ... --vtk) or use another panel count",
+                  m.source, n, panels.lid_size() > 0 ? fmt::format(", {} on the lid", panels.lid_size()) : std::string(),
+                  sys.rcond, lu(worst, worst), lid ? "lid" : "hull", panel, c.x(), c.y(), c.z()));
+}
+
+}  // namespace
+
 RankineSystem assemble_rankine(const BemPanels& panels) { return assemble_rankine(panels, green::builtin_green_function()); }
 
 RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenFunction& green) {
@@ -268,16 +321,13 @@ RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenF
       }
     }
   }
+  check_duplicate_panels(panels);
   SEAKEEP_VERIFY(sys.potential.allFinite() && sys.normal_derivative.allFinite(),
                  "BEM: the Green function '{}' returned influence values that are not finite (mesh '{}')", green.name(),
                  m.source);
   sys.lu.compute(sys.normal_derivative);
   sys.rcond = sys.lu.rcond();
-  if (!(sys.rcond > 1e-12)) {
-    throw Error(fmt::format(
-        "BEM: the influence matrix of mesh '{}' is singular (reciprocal condition {:.3g}); check for "
-        "duplicated or overlapping panels", m.source, sys.rcond));
-  }
+  if (!(sys.rcond > 1e-12)) throw singular_system_error(panels, sys);
   return sys;
 }
 

@@ -18,6 +18,7 @@
 #include <seakeep/bem/irregular_frequency.hpp>
 #include <seakeep/bem/radiation.hpp>
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/core/progress.hpp>
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/hydrostatics.hpp>
@@ -445,6 +446,11 @@ int run(int argc, char** argv) {
                       "every N steps (and at t = 0) write the wetted hull (pressure, phi, wet/dry) and the incident "
                       "wave patch as .vtp files under OUT/vtk/, listed in the ParaView collection OUT/run.pvd")
       ->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--memory-limit", run_args.memory_limit,
+                      "memory the run may take, e.g. 8G or 512M (default: 90 % of MemAvailable); a run that would not fit "
+                      "is refused before it starts, with the numbers (exit status 9)");
+  run_cmd->add_flag("--single-storage", run_args.single_storage,
+                    "keep the memory coefficients in single precision: half the history's memory, memory sums to ~1e-6");
   run_cmd->add_flag("--quiet", run_args.quiet, "no progress bar and no opening line: only the final summary line on stderr");
   run_cmd->add_option("--checkpoint-every", run_args.checkpoint_every,
                       "every N steps write the restartable state of the run to OUT/checkpoint.skc (atomically; levels "
@@ -496,11 +502,13 @@ int run(int argc, char** argv) {
 #endif
     if (*green) return run_green_eval(std::cin, std::cout, std::cerr, green_g);
   } catch (const seakeep::DivergenceError& e) {
+    // The watchdog: 4, or 6 (singular influence matrix), 7 (wetted surface lost); docs/robustness.md.
     std::cerr << "seakeep: stopped: " << e.what() << "\n";
-    return 4;
+    return seakeep::exit_status(e);
   } catch (const seakeep::Error& e) {
+    // 2, or 8 (a wave that did not converge), 9 (over the memory budget).
     std::cerr << "seakeep: error: " << e.what() << "\n";
-    return 2;
+    return seakeep::exit_status(e);
   } catch (const std::exception& e) {
     std::cerr << "seakeep: internal error: " << e.what() << "\n";
     return 3;

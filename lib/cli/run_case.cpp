@@ -24,6 +24,7 @@
 #include <seakeep/core/error.hpp>
 #include <seakeep/core/progress.hpp>
 #include <seakeep/core/state_archive.hpp>
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/geometry/offsets_hull.hpp>
 #include <seakeep/geometry/panel_mesh.hpp>
 #include <seakeep/geometry/panelise.hpp>
@@ -31,6 +32,7 @@
 #include <seakeep/motion/simulation.hpp>
 #include <seakeep/post/analysis.hpp>
 #include <seakeep/waves/airy.hpp>
+#include <seakeep/waves/fenton.hpp>
 #include <seakeep/waves/irregular_sea.hpp>
 #include <seakeep/waves/ramped_wave.hpp>
 #include <seakeep/waves/spectrum.hpp>
@@ -181,7 +183,7 @@ std::shared_ptr<const waves::IncidentWave> make_wave(const io::Case& c, double l
   opt.gravity = c.g;
   opt.density = c.rho;
   std::shared_ptr<const waves::IncidentWave> wave;
-  if (c.wave.type == "regular") {
+  if (c.wave.type == "regular" || c.wave.type == "fenton") {
     double lambda = 0.0;
     if (c.wave.length_ratio) lambda = *c.wave.length_ratio * length;
     if (c.wave.length) lambda = *c.wave.length;
@@ -193,7 +195,25 @@ std::shared_ptr<const waves::IncidentWave> make_wave(const io::Case& c, double l
     *omega = std::sqrt(c.g * *k);
     const double amplitude = c.wave.amplitude ? *c.wave.amplitude : *c.wave.steepness / *k;
     SEAKEEP_VERIFY(amplitude >= 0.0, "{}: wave amplitude {} m must not be negative", c.source, amplitude);
-    wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(amplitude, lambda, 0.0, opt));
+    if (c.wave.type == "fenton") {
+      // The steady nonlinear wave of height H = 2A (throws WaveConvergenceError when it does not converge).
+      waves::FentonParameters f;
+      f.height = 2.0 * amplitude;
+      if (c.wave.period) {
+        f.period = *c.wave.period;
+      } else {
+        f.length = lambda;
+      }
+      f.heading = opt.heading;
+      f.gravity = c.g;
+      f.density = c.rho;
+      auto fenton = std::make_shared<waves::FentonWave>(f);
+      *k = fenton->wavenumber();
+      *omega = 2.0 * pi / fenton->period();
+      wave = fenton;
+    } else {
+      wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(amplitude, lambda, 0.0, opt));
+    }
   } else {
     const auto spectrum = waves::make_spectrum(
         c.wave.type, {c.wave.significant_height, c.wave.type == "ittc" ? c.wave.mean_period : c.wave.peak_period, c.wave.gamma});
@@ -322,7 +342,19 @@ int run_case(const RunArgs& args, std::ostream& log) {
                  "does not save its state yet); run without it or with --set level=1 or 2",
                  args.resume ? "--resume" : "--checkpoint-every", c.level);
 
-  const motion::SimulationInfo info = motion::check_setup(setup);
+  // The memory budget (issue 8): the run's history and matrices are sized against it in check_setup,
+  // before the assembly and before any output; a refusal names the budget's source.
+  const MemoryBudget budget = memory_budget(args.memory_limit);
+  setup.memory_budget_bytes = budget.bytes;
+  if (args.single_storage) setup.history_storage = bem::CoefficientStorage::single_precision;
+  const motion::SimulationInfo info = [&] {
+    try {
+      return motion::check_setup(setup);
+    } catch (const ResourceError& e) {
+      throw ResourceError(fmt::format("{}: {} (the budget: {}; single-precision storage: --single-storage)", c.source, e.what(),
+                                      budget.source));
+    }
+  }();
   // The bar only where someone watches it: a terminal, and not --quiet.
   auto progress = std::make_shared<RunProgress>(args.progress && !args.quiet && isatty(STDERR_FILENO) == 1,
                                                 info.steps, c.duration);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `seakeep run CASE.toml [--set key=value ...] [--out DIR] [--vtk-every N] [--checkpoint-every N]
-// [--resume] [--stop-after N] [--quiet]`: one simulation from a case file.
+// [--resume] [--stop-after N] [--memory-limit SIZE] [--single-storage] [--quiet]`: one simulation from
+// a case file.
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -29,6 +31,11 @@ struct RunArgs {
   /// Catch SIGINT (Ctrl-C) while stepping: a final checkpoint, the time series so far, and
   /// run_case returns exit_interrupted (set by `seakeep run`; off for in-process sweeps).
   bool catch_interrupt = false;
+  /// Memory budget of the run, e.g. "8G", "512M", "1.5GiB" or bytes; empty: 90 % of MemAvailable in
+  /// /proc/meminfo (4 GiB where that cannot be read). A run that would not fit is refused up front.
+  std::string memory_limit;
+  /// Keep the memory coefficients in single precision (half the memory; memory sums to ~1e-6).
+  bool single_storage = false;
 };
 
 /// The exit status of a run stopped by Ctrl-C (SIGINT) after writing its checkpoint: 128 + SIGINT,
@@ -37,6 +44,14 @@ constexpr int exit_interrupted = 130;
 
 /// The checkpoint file of a run in OUT.
 std::string checkpoint_path(const std::string& out);
+
+/// The budget `seakeep run` uses [bytes] and where it came from (for the message of a refused run):
+/// --memory-limit parsed (ParameterError naming the value when malformed), else 90 % of MemAvailable.
+struct MemoryBudget {
+  std::size_t bytes = 0;
+  std::string source;
+};
+MemoryBudget memory_budget(const std::string& memory_limit);
 
 /// The columns of OUT/timeseries.csv, in order (docs/outputs.md).
 const std::vector<std::string>& timeseries_columns();
