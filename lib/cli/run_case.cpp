@@ -15,6 +15,7 @@
 #include <ostream>
 #include <utility>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -664,6 +665,20 @@ int run_case(const RunArgs& args, std::ostream& log) {
              c.duration, info.displaced_mass, cog.x(), cog.y(), cog.z());
   fmt::print(summary, "  \"probe\": [{:.10g}, {:.10g}, {:.10g}],\n  \"wall_time_s\": {:.4g},\n", probe.x(), probe.y(),
              probe.z(), wall_time);
+  // The process's peak resident memory so far (getrusage: kilobytes on Linux), the number to set a
+  // --memory-limit against.
+  struct rusage usage {};
+  const double peak_mib = getrusage(RUSAGE_SELF, &usage) == 0 ? static_cast<double>(usage.ru_maxrss) / 1024.0 : 0.0;
+  fmt::print(summary, "  \"peak_memory_mib\": {:.1f},\n", peak_mib);
+  if (c.level >= 3) {
+    // Levels 3–4: where the time went (forces::BodyNonlinearProfile; wall seconds summed over the run).
+    const auto& pr = run.level3_profile;
+    fmt::print(summary,
+               "  \"level_profile\": {{\"meshing_s\": {:.4g}, \"rankine_s\": {:.4g}, \"coefficients_s\": {:.4g}, "
+               "\"solve_s\": {:.4g}, \"carry_s\": {:.4g}, \"forces_s\": {:.4g}, \"accepted_steps\": {}, "
+               "\"kernel_evaluations\": {}}},\n",
+               pr.meshing, pr.rankine, pr.coefficients, pr.solve, pr.carry, pr.forces, pr.accepts, pr.kernel_evaluations);
+  }
   std::vector<double> height(data[0].size());
   for (std::size_t i = 0; i < height.size(); ++i) height[i] = probe_height + data[7][i];  // probe above the water when > 0
   if (!run.wetted_meshes.empty()) {

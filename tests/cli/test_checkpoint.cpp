@@ -46,8 +46,9 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 /// summary.json without its wall time (the one line that differs between two equal runs).
+/// summary.json without what measures the process rather than the run (wall time, peak memory).
 std::string summary_without_wall_time(const fs::path& dir) {
-  return std::regex_replace(read_text(dir / "summary.json"), std::regex("\"wall_time_s\": [^,]*,"), "");
+  return std::regex_replace(read_text(dir / "summary.json"), std::regex("\"(wall_time_s|peak_memory_mib)\": [^,]*,"), "");
 }
 
 /// The Wigley hull, coarse, in a regular head wave at level `level`: 110 steps of 0.15 s.

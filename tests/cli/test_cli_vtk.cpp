@@ -213,6 +213,7 @@ TEST_CASE("timeseries.csv and summary.json are what docs/outputs.md says", "[cli
   std::set<std::string> documented_top;
   for (const auto& k : documented("summary.json")) documented_top.insert(k);
   documented_top.erase("wetted_meshes");  // levels 3-4 only (the run below is level 1)
+  documented_top.erase("level_profile");   // levels 3-4 only
   std::set<std::string> documented_regular;
   for (const auto& k : documented("Response entries, regular waves")) documented_regular.insert(k);
   CHECK(top == documented_top);
@@ -260,6 +261,27 @@ TEST_CASE("run at level 4 (body exact) writes the re-panelised and mapped mesh b
   CHECK(std::stod(m[4].str()) > 0.99);
   CHECK(std::stod(m[5].str()) < 0.0);
   CHECK(std::stod(m[6].str()) > 0.0);
+  // The per-part profile: every part was timed, their sum is within the run's wall time, one accept per
+  // step, and the memory coefficients need kernel evaluations.
+  const std::regex profile("\"level_profile\": \\{\"meshing_s\": ([0-9.e+-]+), \"rankine_s\": ([0-9.e+-]+), "
+                           "\"coefficients_s\": ([0-9.e+-]+), \"solve_s\": ([0-9.e+-]+), \"carry_s\": ([0-9.e+-]+), "
+                           "\"forces_s\": ([0-9.e+-]+), \"accepted_steps\": ([0-9]+), \"kernel_evaluations\": ([0-9]+)\\}");
+  std::smatch q;
+  REQUIRE(std::regex_search(summary, q, profile));
+  INFO(q[0].str());
+  double parts = 0.0;
+  for (int i = 1; i <= 6; ++i) {
+    CHECK(std::stod(q[i].str()) > 0.0);
+    parts += std::stod(q[i].str());
+  }
+  std::smatch w;
+  REQUIRE(std::regex_search(summary, w, std::regex("\"wall_time_s\": ([0-9.e+-]+)")));
+  CHECK(parts <= 1.01 * std::stod(w[1].str()) + 0.01);
+  CHECK(std::stoi(q[7].str()) == 51);  // t = 0 and the 50 steps of 15 s at dt 0.3
+  CHECK(std::stoull(q[8].str()) > 0);
+  std::smatch r;
+  REQUIRE(std::regex_search(summary, r, std::regex("\"peak_memory_mib\": ([0-9.]+)")));
+  CHECK(std::stod(r[1].str()) > 1.0);
 }
 
 TEST_CASE("run on a stderr that is not a terminal prints no bar, only the opening and summary lines", "[cli]") {
