@@ -23,29 +23,17 @@
 #include <seakeep/core/error.hpp>
 #include <seakeep/core/state_archive.hpp>
 
+#include "cli_files.hpp"
 #include "run_case.hpp"
 
 namespace fs = std::filesystem;
+using seakeep::cli_test::read_text;
 using namespace seakeep;
 
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  REQUIRE(in.good());
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+fs::path fresh_dir(const std::string& name) { return seakeep::cli_test::scratch("test_ckpt", name); }
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("seakeep_test_ckpt_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-/// summary.json without its wall time (the one line that differs between two equal runs).
 /// summary.json without what measures the process rather than the run (wall time, peak memory).
 std::string summary_without_wall_time(const fs::path& dir) {
   return std::regex_replace(read_text(dir / "summary.json"), std::regex("\"(wall_time_s|peak_memory_mib)\": [^,]*,"), "");

@@ -20,9 +20,12 @@
 
 #include "commands.hpp"
 
+#include "cli_files.hpp"
+
 using namespace seakeep;
 using namespace seakeep::cli;
 namespace fs = std::filesystem;
+using seakeep::cli_test::slurp;
 
 namespace {
 
@@ -41,13 +44,6 @@ std::vector<std::vector<double>> numeric_rows(std::istream& in) {
     if (!r.empty()) out.push_back(r);
   }
   return out;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace

@@ -15,27 +15,15 @@
 #include <string>
 #include <vector>
 
+#include "cli_files.hpp"
 #include "run_case.hpp"
 
 namespace fs = std::filesystem;
+using seakeep::cli_test::read_text;
 
 namespace {
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-/// A fresh folder under the temporary directory.
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("seakeep_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_dir(const std::string& name) { return seakeep::cli_test::scratch("test_vtk", name); }
 
 /// The Wigley hull on a coarse mesh in a small regular head wave: 20 s (more than two wave
 /// periods, which the harmonic summary needs) in 134 samples.

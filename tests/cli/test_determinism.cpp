@@ -27,7 +27,10 @@
 #include <seakeep/waves/ramped_wave.hpp>
 #include <seakeep/waves/spectrum.hpp>
 
+#include "cli_files.hpp"
+
 namespace fs = std::filesystem;
+using seakeep::cli_test::slurp;
 using namespace seakeep;
 
 namespace {
@@ -40,12 +43,7 @@ const std::string source_dir = fs::path(SEAKEEP_DATA_DIR).parent_path().string()
 const std::vector<std::string> small_irregular = {"time.duration=4.0", "hull.panels_length=16",
                                                   "hull.panels_girth=4", "wave.components=40", "speed.froude=0"};
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("seakeep_determinism_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return seakeep::cli_test::scratch("determinism", name); }
 
 /// Runs `seakeep run` on examples/cases/<case_name> with the overrides; returns the exit status.
 int run_cli(const std::string& case_name, const std::vector<std::string>& overrides, const fs::path& out,
@@ -57,13 +55,6 @@ int run_cli(const std::string& case_name, const std::vector<std::string>& overri
   command += " --out \"" + out.string() + "\" 2> \"" + (out / "stderr.txt").string() + "\"";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 /// The numbers of a CSV file with one header line, row by row.

@@ -20,28 +20,18 @@
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/panelise.hpp>
 
+#include "cli_files.hpp"
 #include "run_case.hpp"
 
 namespace fs = std::filesystem;
+using seakeep::cli_test::slurp;
 using namespace seakeep;
 
 namespace {
 
 const std::string source_dir = fs::path(SEAKEEP_DATA_DIR).parent_path().string();
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("seakeep_limits_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+fs::path scratch(const std::string& name) { return seakeep::cli_test::scratch("limits", name); }
 
 int run_cli(const std::vector<std::string>& overrides, const fs::path& out, const std::string& options) {
   std::string command = "OMP_NUM_THREADS=1 \"" + std::string(SEAKEEP_CLI_EXE) + "\" run \"" + source_dir +

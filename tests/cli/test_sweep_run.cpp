@@ -19,7 +19,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "cli_files.hpp"
+
 namespace fs = std::filesystem;
+using seakeep::cli_test::slurp;
 
 namespace {
 
@@ -56,13 +59,6 @@ time.dt = 6.0
 )";
 
 const std::vector<std::string> good_ids{"head180_wl1", "head180_wl0.7", "head150_wl1", "head150_wl0.7"};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// A fresh folder with base.toml and sweep.toml.
 fs::path setup(const std::string& name) {

@@ -23,26 +23,17 @@
 #include <seakeep/geometry/panelise.hpp>
 #include <seakeep/motion/simulation.hpp>
 
+#include "cli_files.hpp"
+
 namespace fs = std::filesystem;
+using seakeep::cli_test::slurp;
 using namespace seakeep;
 
 namespace {
 
 const std::string source_dir = fs::path(SEAKEEP_DATA_DIR).parent_path().string();
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("seakeep_watchdog_" + std::to_string(getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+fs::path scratch(const std::string& name) { return seakeep::cli_test::scratch("watchdog", name); }
 
 /// `seakeep run` of examples/cases/<case_name> with overrides and extra options; the exit status.
 int run_cli(const std::string& case_name, const std::vector<std::string>& overrides, const fs::path& out,

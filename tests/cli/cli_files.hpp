@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Files and folders of the command-line tests (tests/cli): the scratch folders the runs write into
+// and the files they read back. One copy for every test file of the folder.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+namespace seakeep::cli_test {
+
+/// The whole file, bytes as written; "" when it cannot be opened (a missing output then fails the
+/// comparison that reads it, naming the file's content as empty).
+inline std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+/// The whole file; the test stops here when it does not exist.
+inline std::string read_text(const std::filesystem::path& path) {
+  INFO("reading " << path.string());
+  REQUIRE(std::filesystem::exists(path));
+  return slurp(path);
+}
+
+/// A fresh, empty folder <temp>/seakeep_<group>_<pid>/<name> (the pid keeps concurrent ctest
+/// processes of one build apart).
+inline std::filesystem::path scratch(const std::string& group, const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("seakeep_" + group + "_" + std::to_string(getpid())) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace seakeep::cli_test
