@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Whole-run cost of the force levels in one run (issue 6, Cost): the Wigley case of Singh & Sen (2007)
+# Figs. 6-9 (examples/cases/fig06_wigley_fn020_wl12_ka008.toml: lambda/L 1.2, kA 0.08, Fn 0.2) at each
+# level in turn, the same mesh, time step and record, one thread each, and a table of wall time, its
+# ratio to the first level's, the peak memory, and at levels 3-4 where the time went (summary.json
+# level_profile). Not part of CTest: at the issue's size (25 x 8 panels per side = 400 wetted panels,
+# 60 s of ship time) level 3 takes hours on one core.
+#
+# Usage: benchmarks/levels/run_levels.sh [-b BUILD_DIR] [-n PANELS_LENGTH] [-g PANELS_GIRTH]
+#                                        [-d DURATION_S] [-t DT_S] [-l "1 3"] [-o OUT_DIR]
+#   defaults: build/release, 25, 8, 60, 0.1 (the case file's), levels "1 3", out/bench_levels
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+build=build/release n=25 g=8 duration=60 dt=0.1 levels="1 3" out=out/bench_levels
+while getopts "b:n:g:d:t:l:o:" opt; do
+  case $opt in
+    b) build=$OPTARG ;; n) n=$OPTARG ;; g) g=$OPTARG ;; d) duration=$OPTARG ;; t) dt=$OPTARG ;;
+    l) levels=$OPTARG ;; o) out=$OPTARG ;;
+    *) echo "run_levels.sh: unknown option; see the usage at the top of $0" >&2; exit 2 ;;
+  esac
+done
+sk=$build/bin/seakeep
+[[ -x $sk ]] || { echo "run_levels.sh: no $sk: build first (bash scripts/test.sh or cmake --build $build)" >&2; exit 2; }
+py=python3; [[ -x /usr/bin/python3 ]] && py=/usr/bin/python3
+mkdir -p "$out"
+for level in $levels; do
+  echo "run_levels.sh: level $level, $n x $g panels per side, dt $dt s, $duration s" >&2
+  OMP_NUM_THREADS=1 "$sk" run examples/cases/fig06_wigley_fn020_wl12_ka008.toml --quiet --out "$out/level$level" \
+    --set level="$level" --set hull.panels_length="$n" --set hull.panels_girth="$g" \
+    --set time.dt="$dt" --set time.duration="$duration"
+done
+"$py" - "$out" $levels <<'PY'
+import json, os, sys
+out, levels = sys.argv[1], sys.argv[2:]
+rows = [json.load(open(os.path.join(out, f"level{l}", "summary.json"))) for l in levels]
+base = rows[0]["wall_time_s"]
+print(f"{'level':>5} {'panels':>6} {'steps':>5} {'wall s':>9} {'ratio':>6} {'peak MiB':>9} {'heave a1':>9} {'pitch a1 deg':>12}  profile (s)")
+for s in rows:
+    h = s["responses"]["heave"]["amplitude"][0]
+    p = s["responses"]["pitch"]["amplitude"][0] * 57.29577951308232
+    prof = s.get("level_profile")
+    ptxt = "" if prof is None else ", ".join(f"{k[:-2]} {v:.3g}" for k, v in prof.items() if k.endswith("_s"))
+    print(f"{s['level']:>5} {s['wetted_panels']:>6} {s['steps']:>5} {s['wall_time_s']:>9.4g} {s['wall_time_s'] / base:>6.2f} "
+          f"{s.get('peak_memory_mib', 0):>9.1f} {h:>9.4f} {p:>12.4f}  {ptxt}")
+PY
