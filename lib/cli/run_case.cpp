@@ -241,20 +241,22 @@ Vec3 point_position(const Vec6& xi, const Vec3& cog, const Vec3& probe) {
   return cog + xi.head<3>() + rotation.rotation * (probe - cog);
 }
 
-/// Ctrl-C while stepping: the first SIGINT asks the run to stop after the step under way (it then
-/// writes its checkpoint); a second one ends the process at once, as without the handler.
+/// Ctrl-C (SIGINT) or SIGTERM (what batch schedulers send at a time limit) while stepping: the first
+/// one asks the run to stop after the step under way (it then writes its checkpoint) and is
+/// remembered for the exit status (128 + its number, as a shell reports it); a second one ends the
+/// process at once, as without the handler.
 volatile std::sig_atomic_t interrupt_requested = 0;
 
-void on_run_interrupt(int) {
+void on_run_interrupt(int signal_number) {
   if (interrupt_requested != 0) {
-    std::signal(SIGINT, SIG_DFL);
-    std::raise(SIGINT);
+    std::signal(signal_number, SIG_DFL);
+    std::raise(signal_number);
     return;
   }
-  interrupt_requested = 1;
+  interrupt_requested = signal_number;
 }
 
-/// The SIGINT handler for the lifetime of one run, the previous one restored after it.
+/// The SIGINT and SIGTERM handlers for the lifetime of one run, the previous ones restored after it.
 class InterruptGuard {
  public:
   explicit InterruptGuard(bool on) : on_(on) {
@@ -263,17 +265,21 @@ class InterruptGuard {
     struct sigaction sa {};
     sa.sa_handler = on_run_interrupt;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &previous_);
+    sigaction(SIGINT, &sa, &previous_int_);
+    sigaction(SIGTERM, &sa, &previous_term_);
   }
   ~InterruptGuard() {
-    if (on_) sigaction(SIGINT, &previous_, nullptr);
+    if (!on_) return;
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
   }
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
  private:
   bool on_;
-  struct sigaction previous_ {};
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
 };
 
 /// Version of the checkpoint layout (the sections below and those of the layers).
@@ -642,7 +648,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
                      : fmt::format("wrote {} up to it (no checkpoint at level {}: levels 1-2 only)", series_path.string(), c.level);
     fmt::print(log, "\nseakeep run: interrupted at t = {:.6g} s (step {} of {}); {}\n", t_stop, sample_index - 1,
                info.steps, saved);
-    return exit_interrupted;
+    return interrupt_requested == SIGTERM ? exit_terminated : exit_interrupted;
   }
 
   // Summary: harmonics of the encounter frequency after the transient (regular waves), statistics

@@ -28,8 +28,8 @@ struct RunArgs {
   /// Stop after step N (counted from t = 0) as Ctrl-C does: checkpoint, time series so far,
   /// exit_interrupted (a batch job inside a time limit; tests); 0: run to the end.
   int stop_after = 0;
-  /// Catch SIGINT (Ctrl-C) while stepping: a final checkpoint, the time series so far, and
-  /// run_case returns exit_interrupted (set by `seakeep run`; off for in-process sweeps).
+  /// Catch SIGINT (Ctrl-C) and SIGTERM while stepping: a final checkpoint, the time series so far, and
+  /// run_case returns exit_interrupted or exit_terminated (set by `seakeep run`; off for in-process sweeps).
   bool catch_interrupt = false;
   /// Memory budget of the run, e.g. "8G", "512M", "1.5GiB" or bytes; empty: 90 % of MemAvailable in
   /// /proc/meminfo (4 GiB where that cannot be read). A run that would not fit is refused up front.
@@ -41,6 +41,9 @@ struct RunArgs {
 /// The exit status of a run stopped by Ctrl-C (SIGINT) after writing its checkpoint: 128 + SIGINT,
 /// the shell's status for a command ended by that signal.
 constexpr int exit_interrupted = 130;
+/// The exit status of a run stopped by SIGTERM (a batch scheduler's time limit, `kill`) after writing
+/// its checkpoint, as at Ctrl-C: 128 + SIGTERM.
+constexpr int exit_terminated = 143;
 
 /// The checkpoint file of a run in OUT.
 std::string checkpoint_path(const std::string& out);

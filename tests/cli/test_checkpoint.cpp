@@ -129,8 +129,11 @@ TEST_CASE("seakeep run --resume: a checkpoint of another case, or none, is refus
   CHECK_THROWS_WITH(cli::run_case(l3, log), Catch::Contains("levels 1 and 2"));
 }
 
-TEST_CASE("seakeep run: Ctrl-C (SIGINT) writes a checkpoint and exits 130, and --resume completes the run", "[cli][checkpoint]") {
-  const fs::path root = fresh_dir("sigint");
+TEST_CASE("seakeep run: Ctrl-C (SIGINT) or SIGTERM writes a checkpoint and exits 130 or 143, and --resume completes the run",
+          "[cli][checkpoint]") {
+  const int signal_number = GENERATE(SIGINT, SIGTERM);
+  INFO("signal " << signal_number);
+  const fs::path root = fresh_dir(signal_number == SIGINT ? "sigint" : "sigterm");
   const fs::path case_file = write_case(root, case_text(1, 60.0));  // 400 steps: a second or more, not milliseconds
   const fs::path out = root / "out";
   const pid_t pid = fork();
@@ -146,11 +149,12 @@ TEST_CASE("seakeep run: Ctrl-C (SIGINT) writes a checkpoint and exits 130, and -
   while (!fs::exists(cli::checkpoint_path(out.string())) && std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  REQUIRE(kill(pid, SIGINT) == 0);
+  REQUIRE(kill(pid, signal_number) == 0);
   int status = 0;
   REQUIRE(waitpid(pid, &status, 0) == pid);
   REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 130);
+  CHECK(WEXITSTATUS(status) == (signal_number == SIGINT ? cli::exit_interrupted : cli::exit_terminated));
+  CHECK(WEXITSTATUS(status) == 128 + signal_number);
   CHECK_FALSE(fs::exists(out / "summary.json"));
 
   std::ostringstream log;
@@ -183,6 +187,8 @@ TEST_CASE("docs/outputs.md documents the checkpoint flags of `seakeep run --help
   }
   CHECK(help.find("130") != std::string::npos);
   CHECK(docs.find("| `" + std::to_string(cli::exit_interrupted) + "` |") != std::string::npos);
+  CHECK(docs.find("| `" + std::to_string(cli::exit_terminated) + "` |") != std::string::npos);
+  CHECK(help.find("143") != std::string::npos);
   CHECK(docs.find("checkpoint.skc") != std::string::npos);
   CHECK(fs::path(cli::checkpoint_path("DIR")).filename() == "checkpoint.skc");
 }
