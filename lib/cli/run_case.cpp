@@ -422,9 +422,11 @@ int run_case(const RunArgs& args, std::ostream& log) {
   const std::string ckpt_path = checkpoint_path(args.out);
   std::string case_identity = read_file_bytes(args.case_file);
   for (const std::string& o : args.overrides) case_identity += "\n--set " + o;
+  if (args.single_storage) case_identity += "\n--single-storage";  // changes the memory sums' rounding
   const auto case_fingerprint = static_cast<std::int64_t>(fingerprint(case_identity));
   std::string case_label = args.case_file;
   for (const std::string& o : args.overrides) case_label += " --set " + o;
+  if (args.single_storage) case_label += " --single-storage";
   int checkpoint_step = -1;
   auto write_checkpoint = [&](int step, double t, const std::string& simulation_state) {
     StateWriter w;
@@ -479,7 +481,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
     const std::int64_t fp = in.get_int();
     const std::string label = in.get_string();
     if (fp != case_fingerprint) {
-      refuse(fmt::format("written for the case '{}', this run is '{}' (the case file or the --set values differ)", label,
+      refuse(fmt::format("written for the case '{}', this run is '{}' (the case file, the --set values or --single-storage differ)", label,
                          case_label));
     }
     in.section("cli.run_case");

@@ -112,7 +112,12 @@ TEST_CASE("seakeep run --resume: a checkpoint of another case, or none, is refus
   cli::RunArgs other = args_for(case_file, root / "out");
   other.resume = true;
   other.overrides = {"wave.steepness=0.05"};
-  CHECK_THROWS_WITH(cli::run_case(other, log), Catch::Contains("--set values differ") && Catch::Contains("without --resume"));
+  CHECK_THROWS_WITH(cli::run_case(other, log), Catch::Contains("--set values") && Catch::Contains("without --resume"));
+  // Single-precision coefficients round the memory sums otherwise: not the same run either.
+  cli::RunArgs single = args_for(case_file, root / "out");
+  single.resume = true;
+  single.single_storage = true;
+  CHECK_THROWS_WITH(cli::run_case(single, log), Catch::Contains("--single-storage") && Catch::Contains("without --resume"));
   cli::RunArgs none = args_for(case_file, root / "empty");
   none.resume = true;
   CHECK_THROWS_WITH(cli::run_case(none, log), Catch::Contains("there is no checkpoint") && Catch::Contains("--checkpoint-every"));
