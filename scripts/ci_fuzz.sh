@@ -24,7 +24,8 @@ targets=("$@")
 ((${#targets[@]})) || targets=(fuzz_gdf fuzz_stl fuzz_nemoh fuzz_offsets fuzz_case fuzz_green_eval)
 
 start=$SECONDS
-cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSEAKEEP_FUZZ=ON \
+cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DSEAKEEP_FUZZ=ON \
   -DSEAKEEP_BUILD_TESTS=OFF -DSEAKEEP_BUILD_EXAMPLES=OFF -DSEAKEEP_BUILD_CLI=OFF -DSEAKEEP_INSTALL=OFF >/dev/null
 cmake --build "$build" --target "${targets[@]}" -j 2
 echo "ci_fuzz: build $((SECONDS - start)) s" >&2

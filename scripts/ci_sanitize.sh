@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer: the CMakePresets.json
-# `sanitize` configuration (RelWithDebInfo, -fsanitize=address,undefined, g++) built in its own
+# `sanitize` configuration (RelWithDebInfo at -O1 -g1, -fsanitize=address,undefined, g++) built in its own
 # directory, build-asan/. Any sanitizer report fails its test: UBSan halts on the first error
 # (it only warns by default), ASan aborts, LeakSanitizer checks every process at exit.
 #
