@@ -17,12 +17,15 @@ Usage:
 Units: heave m, pitch degrees, relative motion m, relative velocity m/s; omega in rad/s (encounter).
 """
 import csv
-import json
 import math
 import os
 import sys
 
 import numpy as np
+
+sys.dont_write_bytecode = True  # no __pycache__ beside the scripts
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import seakeep_runs  # noqa: E402
 
 # (column, label of the spectral density, scale from the CSV's SI unit to the plotted one)
 RESPONSES = [
@@ -72,25 +75,12 @@ def welch_spectrum(t, x, segments=4):
 
 
 def read_run(folder):
-    path = os.path.join(folder, "timeseries.csv")
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        fail(f"cannot read {path}: {e.strerror}")
-    if not rows:
-        fail(f"{path} has no rows")
-    missing = [c for c in ["t"] + [r[0] for r in RESPONSES] if c not in rows[0]]
-    if missing:
-        fail(f"{path} lacks the columns {missing}")
-    data = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-    label, start = os.path.basename(os.path.normpath(folder)), 0.5 * data["t"][-1]
-    summary = os.path.join(folder, "summary.json")
-    if os.path.exists(summary):
-        with open(summary) as f:
-            s = json.load(f)
-        label = f"{s.get('title') or label}, level {s.get('level', '?')}"
-        start = float(s.get("analysis_start", start))
+    summary, columns = seakeep_runs.read_run(folder, [r[0] for r in RESPONSES], "plot_responses")
+    data = {k: np.array(v) for k, v in columns.items()}
+    label = os.path.basename(os.path.normpath(folder))
+    if summary:
+        label = f"{summary.get('title') or label}, level {summary.get('level', '?')}"
+    start = float(summary.get("analysis_start", 0.5 * data["t"][-1]))
     return label, start, data
 
 
