@@ -13,19 +13,13 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.join(HERE, "..", "..", "scripts", "plot_motions.py")
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-sys.path.insert(0, os.path.dirname(SCRIPT))
+sys.path.insert(0, HERE)
+from script_checks import SCRIPTS, check, finish  # noqa: E402
 import plot_motions as pm  # noqa: E402
 import seakeep_runs  # noqa: E402
 
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
+SCRIPT = os.path.join(SCRIPTS, "plot_motions.py")
 
 
 COLUMNS = ["t", "surge", "sway", "heave", "roll", "pitch", "yaw", "rel_motion", "rw1", "rw2", "rw3",
@@ -94,5 +88,4 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([sys.executable, SCRIPT, png], capture_output=True, text=True)
     check(r.returncode != 0 and "Usage" in r.stderr, "no run folder: the usage")
 
-if failures:
-    sys.exit(f"{len(failures)} check(s) failed")
+finish()

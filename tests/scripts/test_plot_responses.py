@@ -14,18 +14,12 @@ import tempfile
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.join(HERE, "..", "..", "scripts", "plot_responses.py")
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-sys.path.insert(0, os.path.dirname(SCRIPT))
+sys.path.insert(0, HERE)
+from script_checks import SCRIPTS, check, finish  # noqa: E402
 import plot_responses as pr  # noqa: E402
 
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
+SCRIPT = os.path.join(SCRIPTS, "plot_responses.py")
 
 
 # A sum of two sinusoids: the spectrum peaks at both frequencies, and its integral is the variance
@@ -103,5 +97,4 @@ with tempfile.TemporaryDirectory() as tmp:
     r = subprocess.run([sys.executable, SCRIPT, "spectra", png, os.path.join(tmp, "missing")], capture_output=True, text=True)
     check(r.returncode != 0 and "missing" in r.stderr and "timeseries.csv" in r.stderr, f"a missing run folder is named: {r.stderr.strip()}")
 
-if failures:
-    sys.exit(f"{len(failures)} check(s) failed")
+finish()
