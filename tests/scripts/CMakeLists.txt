@@ -17,6 +17,12 @@ if(seakeep_python AND seakeep_python_plots EQUAL 0)
     add_test(NAME "scripts: ${script}" COMMAND ${seakeep_python} ${CMAKE_CURRENT_SOURCE_DIR}/test_${script}.py)
     set_tests_properties("scripts: ${script}" PROPERTIES LABELS scripts)
   endforeach()
+  # scripts/paper_case.sh runs `seakeep run` at several levels and plots them (a tiny mesh: ~10 s).
+  if(TARGET seakeep_cli)
+    add_test(NAME "scripts: paper_case" COMMAND ${seakeep_python} ${CMAKE_CURRENT_SOURCE_DIR}/test_paper_case.py
+             $<TARGET_FILE:seakeep_cli>)
+    set_tests_properties("scripts: paper_case" PROPERTIES LABELS scripts)
+  endif()
 else()
   message(STATUS "seakeep: no Python with numpy and matplotlib: the plotting-script tests are left out")
 endif()
