@@ -477,6 +477,9 @@ int run(int argc, char** argv) {
   sweep_cmd->add_flag("--resume", sweep_args.resume, "continue a sweep in OUT: skip the cases that finished (their summary.json)");
   sweep_cmd->add_flag("--in-process", sweep_args.in_process, "run the cases one after another in this process (no worker processes)");
   sweep_cmd->add_flag("--quiet", sweep_args.quiet, "no line per finished case");
+  sweep_cmd->add_option("--memory-limit", sweep_args.memory_limit,
+                        "memory the sweep may take on this machine, e.g. 16G (default: 90 % of MemAvailable); the cases "
+                        "running at once share it, each refused over its part (exit status 9, status error)");
 #endif
 
   double green_g = 9.81;

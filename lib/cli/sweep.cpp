@@ -876,6 +876,26 @@ void stop_child(pid_t pid) {
   }
 }
 
+namespace {
+
+/// The cases that run at once on this machine: one in process, one per MPI rank started here when
+/// there are several ranks (the launcher's local size: OpenMPI, MPICH), else --jobs.
+int workers_on_this_machine(const SweepArgs& args) {
+  if (args.in_process) return 1;
+  for (const char* world : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
+    const char* v = std::getenv(world);
+    if (v == nullptr || *v == '\0') continue;
+    if (std::atoi(v) <= 1) break;  // one rank runs the sweep as without mpirun: --jobs at a time
+    for (const char* local : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "PMI_LOCAL_SIZE"}) {
+      if (const char* n = std::getenv(local); n != nullptr && std::atoi(n) > 0) return std::atoi(n);
+    }
+    return 1;  // a launcher that does not say how many ranks share this machine
+  }
+  return std::max(1, args.jobs);
+}
+
+}  // namespace
+
 Plan read_plan(const SweepArgs& args) {
   SEAKEEP_VERIFY(args.jobs >= 0, "--jobs {}: give a number of worker processes ≥ 1 (0: one per hardware thread)", args.jobs);
   SEAKEEP_VERIFY(args.threads >= 1, "--threads {}: give the OpenMP threads of every case, ≥ 1", args.threads);
@@ -885,6 +905,15 @@ Plan read_plan(const SweepArgs& args) {
   plan.args = args;
   if (plan.args.jobs == 0) plan.args.jobs = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   plan.executable = this_executable();
+  // The machine's budget shared by the cases that run at once (issue 8: each `seakeep run` would
+  // otherwise take 90 % of MemAvailable for itself).
+  const MemoryBudget machine = memory_budget(args.memory_limit);
+  const int workers = workers_on_this_machine(plan.args);
+  plan.case_memory = machine.bytes / static_cast<std::size_t>(workers);
+  plan.case_memory_source = fmt::format("{:.1f} MiB a case: {:.1f} MiB ({}) over {} {} at a time",
+                                        static_cast<double>(plan.case_memory) / 1048576.0,
+                                        static_cast<double>(machine.bytes) / 1048576.0, machine.source, workers,
+                                        workers == 1 ? "case" : "cases");
   return plan;
 }
 
@@ -916,6 +945,7 @@ void prepare_output(Plan& plan, std::ostream& log) {
   fmt::print(log, "seakeep sweep: {} cases from {} (base {}){}; {} to run\n", plan.sweep.cases.size(), plan.sweep.source,
              plan.sweep.base, plan.skipped > 0 ? fmt::format(", {} finished before (skipped)", plan.skipped) : "",
              plan.pending.size());
+  fmt::print(log, "seakeep sweep: memory budget {}\n", plan.case_memory_source);
 }
 
 pid_t start_case(const Plan& plan, std::size_t index) {
@@ -931,6 +961,9 @@ pid_t start_case(const Plan& plan, std::size_t index) {
   }
   argv.emplace_back("--out");
   argv.push_back(dir.string());
+  // Not in command.txt: a case re-run alone has the machine to itself.
+  argv.emplace_back("--memory-limit");
+  argv.push_back(std::to_string(plan.case_memory));
   std::vector<char*> cargv;
   for (std::string& a : argv) cargv.push_back(a.data());
   cargv.push_back(nullptr);
@@ -1024,6 +1057,7 @@ bool run_local(const Plan& plan, std::ostream& log) {
       ra.case_file = plan.sweep.base;
       ra.overrides = case_overrides(plan.sweep, plan.sweep.cases[index]);
       ra.out = dir.string();
+      ra.memory_limit = std::to_string(plan.case_memory);
       ra.progress = false;
       const auto start = clock::now();
       CaseStatus status = CaseStatus::ok;

@@ -65,6 +65,10 @@ struct SweepArgs {
   bool resume = false;     ///< skip cases whose summary.json was written by the same command
   bool in_process = false; ///< run the cases one after another in this process (a plain loop, no workers)
   bool quiet = false;      ///< no line per finished case
+  /// The memory this machine gives the sweep, as `seakeep run --memory-limit` takes it ("": 90 % of
+  /// MemAvailable when the sweep starts). The cases running at once share it: each gets its part
+  /// (the budget over --jobs, or over the MPI ranks on this machine) as its own --memory-limit.
+  std::string memory_limit;
 };
 
 /// Runs the sweep (under mpirun with several ranks: across the ranks) and writes OUT/sweep.csv;

@@ -30,6 +30,8 @@ struct Plan {
   std::string executable;           ///< the seakeep executable every case runs
   std::vector<std::size_t> pending; ///< indices of the cases to run, in case order
   std::size_t skipped = 0;          ///< finished cases skipped by --resume
+  std::size_t case_memory = 0;      ///< the --memory-limit of every case [B]: this machine's budget over its workers
+  std::string case_memory_source;   ///< how case_memory came about, for the log
 };
 
 /// Reads and checks the sweep of `args` (every rank does, identically).
