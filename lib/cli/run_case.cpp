@@ -29,6 +29,7 @@
 #include <seakeep/geometry/offsets_hull.hpp>
 #include <seakeep/geometry/panel_mesh.hpp>
 #include <seakeep/geometry/panelise.hpp>
+#include <seakeep/green/rankine.hpp>
 #include <seakeep/io/case_file.hpp>
 #include <seakeep/motion/simulation.hpp>
 #include <seakeep/post/analysis.hpp>
@@ -336,12 +337,6 @@ int run_case(const RunArgs& args, std::ostream& log) {
   setup.g = c.g;
   setup.rho = c.rho;
   SEAKEEP_VERIFY(args.vtk_every >= 0, "--vtk-every {}: give a number of steps ≥ 1 (0: no VTK output)", args.vtk_every);
-  // The VTK writer draws the mean wetted mesh moved rigidly; at level 3 the hull is re-panelised every
-  // step (other panels, other counts), which it does not follow yet.
-  SEAKEEP_VERIFY(args.vtk_every == 0 || c.level <= 2,
-                 "--vtk-every: VTK output of the hull is written at levels 1 and 2 only (level {} re-panelises the hull "
-                 "every step); run without --vtk-every or with --set level=1 or 2",
-                 c.level);
 
   SEAKEEP_VERIFY(args.checkpoint_every >= 0, "--checkpoint-every {}: give a number of steps ≥ 1 (0: none)", args.checkpoint_every);
   SEAKEEP_VERIFY((args.checkpoint_every == 0 && !args.resume) || c.level <= 2,
@@ -394,11 +389,12 @@ int run_case(const RunArgs& args, std::ostream& log) {
   geometry::PanelIndices patch_panels;
   constexpr int patch_nx = 40;
   constexpr int patch_ny = 20;
+  geometry::PanelisationOptions whole = setup.wetted_mesh;
+  whole.half = false;
   if (args.vtk_every > 0) {
     fs::create_directories(vtk_dir);
-    geometry::PanelisationOptions whole = setup.wetted_mesh;
-    whole.half = false;
-    vtk_hull = geometry::panelise_wetted(*setup.hull, whole);
+    // Levels 3–4 draw each written step's own wetted mesh (write_vtk_step), not the mean one.
+    if (c.level <= 2) vtk_hull = geometry::panelise_wetted(*setup.hull, whole);
     patch_vertices.resize((patch_nx + 1) * (patch_ny + 1), 3);
     patch_panels.resize(patch_nx * patch_ny, 4);
     for (int j = 0; j <= patch_ny; ++j) {
@@ -522,8 +518,49 @@ int run_case(const RunArgs& args, std::ostream& log) {
     for (int i = 0; i < n_columns; ++i) series << (i ? "," : "") << columns[i];
     series << "\n";
   }
+  // Levels 3–4: the step's own wetted mesh (ship frame, at the body's pose), the one the force model
+  // meshed at its accept (forces::BodyNonlinearForceModel::wetted_mesh(): the hull below z = 0 at
+  // level 3, the original, unmapped panels below η_I at level 4). The simulation loop hands the driver
+  // the model's panel values (TimeSample::panel_potential: collocation points, φ, ∂φ/∂t) but not the
+  // model nor its mesh, so the mesh is re-panelised here by the same call at the sample's pose and
+  // time, and checked panel for panel against the model's collocation points: a mesh that is not the
+  // model's is an error, never a silently wrong file.
+  auto vtk_level3_mesh = [&](const motion::TimeSample& s) {
+    const Pose pose = Pose::from_displacements(s.displacement, cog);
+    geometry::SurfaceElevation eta = geometry::calm_water();
+    if (c.level == 4 && setup.wave) {
+      const waves::IncidentWave* wave = setup.wave.get();
+      const double t = s.t;
+      const double shift = setup.speed * t;
+      eta = [wave, t, shift](double x, double y) { return wave->elevation(x + shift, y, t); };
+    }
+    geometry::PanelMesh mesh = geometry::full_mesh(geometry::panelise_below(*setup.hull, eta, pose, whole));
+    const forces::PanelPotential* pp = s.panel_potential;
+    const Index n = mesh.panel_count();
+    if (pp == nullptr || pp->collocation == nullptr || pp->potential.size() != n || pp->collocation->rows() != n) {
+      throw Error(fmt::format("--vtk-every: at t = {:.6g} s the force model has {} panels but the wetted mesh rebuilt for "
+                              "VTK output has {}",
+                              s.t, pp == nullptr ? 0 : pp->potential.size(), n));
+    }
+    const double tolerance = 1e-9 * std::max(1.0, p.length);
+    for (Index i = 0; i < n; ++i) {
+      Vec3 corners[4];
+      const int count = mesh.corner_count(i);
+      for (int corner = 0; corner < count; ++corner) corners[corner] = mesh.corner(i, corner);
+      const double off = (green::panel_centroid(corners, count) - pp->collocation->row(i).transpose()).norm();
+      if (!(off <= tolerance)) {
+        throw Error(fmt::format("--vtk-every: at t = {:.6g} s panel {} of the wetted mesh rebuilt for VTK output lies {:.3g} m "
+                                "from the force model's collocation point",
+                                s.t, i, off));
+      }
+    }
+    return mesh;
+  };
   auto write_vtk_step = [&](const motion::TimeSample& s) {
     const double shift = setup.speed * s.t;
+    if (c.level >= 3) vtk_hull = vtk_level3_mesh(s);
+    // Levels 1–2 move the mean mesh rigidly to the pose; levels 3–4 mesh it there already.
+    const Vec6 pose = c.level >= 3 ? Vec6::Zero() : s.displacement;
     const Index n = vtk_hull.panel_count();
     const forces::PanelPotential* pp = s.panel_potential;
     if (pp != nullptr && pp->potential.size() != n) {
@@ -531,10 +568,10 @@ int run_case(const RunArgs& args, std::ostream& log) {
                               pp->potential.size(), n));
     }
     Points moved(vtk_hull.vertex_count(), 3);
-    for (Index v = 0; v < moved.rows(); ++v) moved.row(v) = point_position(s.displacement, cog, vtk_hull.vertex(v)).transpose();
+    for (Index v = 0; v < moved.rows(); ++v) moved.row(v) = point_position(pose, cog, vtk_hull.vertex(v)).transpose();
     Eigen::VectorXd wet(n), p_incident(n), p_hydrostatic(n), p_disturbance = Eigen::VectorXd::Zero(n);
     for (Index i = 0; i < n; ++i) {
-      const Vec3 x = point_position(s.displacement, cog, vtk_hull.centroid(i));
+      const Vec3 x = point_position(pose, cog, vtk_hull.centroid(i));
       p_hydrostatic[i] = -c.rho * c.g * x.z();
       if (setup.wave) {
         const waves::WaveState w = setup.wave->evaluate(Vec3(x.x() + shift, x.y(), x.z()), s.t);
@@ -544,6 +581,8 @@ int run_case(const RunArgs& args, std::ostream& log) {
         wet[i] = x.z() <= 0.0 ? 1.0 : 0.0;
         p_incident[i] = 0.0;
       }
+      // Levels 3–4: the mesh is the wetted surface itself (below z = 0, level 4 below η_I): all wet.
+      if (c.level >= 3) wet[i] = 1.0;
     }
     std::vector<CellField> fields;
     if (pp != nullptr) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // `seakeep run` end to end on a tiny case: the ParaView collection of --vtk-every (the files it
-// lists exist and parse with consistent counts), the outputs against docs/outputs.md (the
+// lists exist and parse with consistent counts; at levels 3-4 every step's own wetted mesh), the outputs against docs/outputs.md (the
 // timeseries.csv header and the summary.json keys), and stderr when it is not a terminal.
 #include <catch2/catch.hpp>
 
@@ -163,11 +163,86 @@ TEST_CASE("run --vtk-every writes a ParaView collection whose files exist and pa
   CHECK(largest < 0.77);
 }
 
-TEST_CASE("run --vtk-every at level 3 is refused before the run, naming the levels it supports", "[cli][vtk]") {
-  const fs::path dir = fresh_dir("vtk_level3");
-  CHECK(run_tiny(dir, "--vtk-every 10 --set level=3") != 0);
-  CHECK_THAT(read_text(dir / "stderr.txt"), Catch::Contains("written at levels 1 and 2 only"));
-  CHECK_FALSE(fs::exists(dir / "out" / "timeseries.csv"));
+/// The incident elevation at (x, y) interpolated bilinearly from a wave_NNNNNN.vtp patch (its points,
+/// a (41 × 21) grid, x fastest).
+double patch_elevation(const std::vector<double>& patch, double x, double y) {
+  constexpr int nx = 40, ny = 20;
+  const double x0 = patch[0], y0 = patch[1];
+  const double hx = (patch[3 * nx] - x0) / nx, hy = (patch[3 * (ny * (nx + 1)) + 1] - y0) / ny;
+  const double u = (x - x0) / hx, v = (y - y0) / hy;
+  const int i = std::clamp(static_cast<int>(std::floor(u)), 0, nx - 1), j = std::clamp(static_cast<int>(std::floor(v)), 0, ny - 1);
+  const double a = u - i, b = v - j;
+  auto z = [&](int ii, int jj) { return patch[3 * static_cast<std::size_t>(jj * (nx + 1) + ii) + 2]; };
+  return (1 - a) * (1 - b) * z(i, j) + a * (1 - b) * z(i + 1, j) + (1 - a) * b * z(i, j + 1) + a * b * z(i + 1, j + 1);
+}
+
+TEST_CASE("run --vtk-every at levels 3 and 4 writes every written step's own wetted mesh", "[cli][vtk][level3]") {
+  for (const int level : {3, 4}) {
+    INFO("level " << level);
+    const fs::path dir = fresh_dir("vtk_level" + std::to_string(level));
+    // 30 steps of 0.3 s (the wave ramped in over the first 5 s; the harmonic summary over the whole
+    // run, one encounter period): samples 0, 10, 20, 30 are written.
+    REQUIRE(run_tiny(dir, "--quiet --vtk-every 10 --set level=" + std::to_string(level) +
+                              " --set time.dt=0.3 --set time.duration=9 --set output.transient=0") == 0);
+    const fs::path out = dir / "out";
+    const std::string pvd = read_text(out / "run.pvd");
+    const auto files = attributes(pvd, "file");
+    const auto parts = attributes(pvd, "part");
+    REQUIRE(files.size() == 8);
+    // The bounds of the run's re-panelised meshes (summary.json, from the force model's records).
+    const std::string summary = read_text(out / "summary.json");
+    std::smatch m;
+    REQUIRE(std::regex_search(summary, m, std::regex("\"wetted_meshes\": \\{\"panels\": \\[([0-9]+), ([0-9]+)\\]")));
+    const int fewest = std::stoi(m[1].str()), most = std::stoi(m[2].str());
+    std::set<int> counts;
+    double highest = -1e300;  // the highest hull vertex over the written steps
+    for (std::size_t k = 0; k < files.size(); k += 2) {
+      INFO(files[k]);
+      REQUIRE(parts[k] == "0");
+      REQUIRE(parts[k + 1] == "1");
+      const std::string hull = read_text(out / files[k]);
+      const int points = std::stoi(attributes(hull, "NumberOfPoints").at(0));
+      const int polys = std::stoi(attributes(hull, "NumberOfPolys").at(0));
+      counts.insert(polys);
+      // The panel count is the force model's at that step: φ comes from the model, one value per panel.
+      CHECK(data_array(hull, "phi").size() == static_cast<std::size_t>(polys));
+      CHECK(polys >= fewest);
+      CHECK(polys <= most);
+      const auto xyz = data_array(hull, "");
+      REQUIRE(xyz.size() == static_cast<std::size_t>(3 * points));
+      const auto offsets = data_array(hull, "offsets");
+      REQUIRE(offsets.size() == static_cast<std::size_t>(polys));
+      CHECK(data_array(hull, "connectivity").size() == static_cast<std::size_t>(offsets.back()));
+      for (double index : data_array(hull, "connectivity")) CHECK((index >= 0 && index < points));
+      for (const char* field : {"pressure", "phi", "dphi_dt", "p_disturbance", "p_incident", "p_hydrostatic", "wet"}) {
+        INFO(field);
+        const auto values = data_array(hull, field);
+        CHECK(values.size() == static_cast<std::size_t>(polys));
+        for (double v : values) CHECK(std::isfinite(v));
+      }
+      for (double v : data_array(hull, "wet")) CHECK(v == 1.0);  // a re-panelised mesh is the wetted surface
+      // The wetted panels lie below z = 0 (level 3) or below the incident surface η_I (level 4, the
+      // original, unmapped panels), η_I read from the step's own wave patch (bilinear on its 5 m grid:
+      // ≤ A (k h)²/8 = 0.0065 m for A = 0.76 m, k h = 2π/24; 0.02 m allowed), with the waterline on it.
+      const auto patch = data_array(read_text(out / files[k + 1]), "");
+      REQUIRE(patch.size() == 3u * 41u * 21u);
+      double top = -1e300;  // the largest z − η_I (level 3: z) over the vertices
+      for (int v = 0; v < points; ++v) {
+        const double x = xyz[3 * v], y = xyz[3 * v + 1], z = xyz[3 * v + 2];
+        highest = std::max(highest, z);
+        top = std::max(top, level == 3 ? z : z - patch_elevation(patch, x, y));
+      }
+      CHECK(top <= (level == 3 ? 1e-9 : 0.02));
+      CHECK(top >= (level == 3 ? -1e-9 : -0.02));
+    }
+    INFO("panel counts of the written steps: " << counts.size() << " distinct");
+    // Level 4 meshes the hull up to η_I, above z = 0 under the crests (0.76 m here); level 3 never.
+    if (level == 4) {
+      CHECK(highest > 0.3);
+    } else {
+      CHECK(highest <= 1e-9);
+    }
+  }
 }
 
 TEST_CASE("timeseries.csv and summary.json are what docs/outputs.md says", "[cli][docs]") {
