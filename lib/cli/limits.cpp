@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The memory budget of `seakeep run` (issue 8, "limits are explicit"): --memory-limit, else 90 % of
-// the memory the kernel says is available now.
+// the memory the kernel says is available now; at levels 3–4 the history of past wetted surfaces,
+// estimated before the run (levels 1–2: bem::ConvolutionHistory checks its own, in check_setup).
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -9,7 +11,11 @@
 
 #include <fmt/format.h>
 
+#include <seakeep/bem/body_nonlinear_solver.hpp>
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/watchdog.hpp>
+#include <seakeep/forces/body_nonlinear_force_model.hpp>
+#include <seakeep/motion/simulation.hpp>
 
 #include "run_case.hpp"
 
@@ -30,10 +36,70 @@ std::size_t available_memory() {
   return 0;
 }
 
+constexpr double mib = 1048576.0;
+
+/// glibc malloc's cost of one small allocation beyond its bytes (its chunk header, rounded to 16).
+constexpr std::size_t allocation_overhead = 16;
+
 }  // namespace
 
+Level3Memory level3_memory(long panels, long waterline_segments, int steps) {
+  Level3Memory m;
+  m.panels = std::max(0L, panels);
+  m.waterline_segments = std::max(0L, waterline_segments);
+  m.surfaces = std::max(0, steps) + 1;
+  const auto n = static_cast<std::size_t>(m.panels);
+  const auto points = n + static_cast<std::size_t>(m.waterline_segments);
+  // bem::PastSurface (body_nonlinear_solver.cpp, step()): points (K × 3) and strength (K) over the
+  // K = panels + waterline segments sources; density, corners (4 × Vec3), near_distance2 and radius
+  // per panel; six heap blocks.
+  const std::size_t surface = (4 * points + (1 + 12 + 1 + 1) * n) * sizeof(double) + sizeof(bem::PastSurface) +
+                              6 * allocation_overhead;
+  // Per step beside it: the sample simulate() keeps, the model's mesh record and memory force, and the
+  // driver's time-series columns (run_case.cpp, 16 doubles).
+  const std::size_t others = sizeof(motion::TimeSample) + sizeof(forces::WettedMeshRecord) + sizeof(Vec6) + 16 * sizeof(double);
+  m.per_step = surface + others;
+  m.history = static_cast<std::size_t>(m.surfaces) * m.per_step;
+  m.matrices = 2 * 4 * n * n * sizeof(double);
+  return m;
+}
+
+void check_level3_memory(const Level3Memory& memory, const MemoryBudget& budget, double dt, const std::string& source) {
+  if (memory.total() <= budget.bytes) return;
+  // What would fit: the steps at this mesh, and the panels at this run length (the largest N with
+  // level3_memory(N, the same waterline share, steps) within the budget; bisection, monotone in N).
+  const std::size_t room = budget.bytes > memory.matrices ? budget.bytes - memory.matrices : 0;
+  const long steps_fit = std::max(0L, static_cast<long>(room / std::max<std::size_t>(memory.per_step, 1)) - 1);
+  const double share = memory.panels > 0 ? static_cast<double>(memory.waterline_segments) / static_cast<double>(memory.panels) : 0.0;
+  long lo = 0, hi = std::max(1L, memory.panels);
+  auto fits = [&](long n) {
+    return level3_memory(n, std::lround(share * static_cast<double>(n)), memory.surfaces - 1).total() <= budget.bytes;
+  };
+  while (lo < hi) {
+    const long mid = lo + (hi - lo + 1) / 2;
+    if (fits(mid)) {
+      lo = mid;
+    } else {
+      hi = mid - 1;
+    }
+  }
+  const std::string fit =
+      steps_fit > 0
+          ? fmt::format("at {} panels at most {} steps ({:.6g} s at dt = {} s) fit; for {} steps at most {} panels a step",
+                        memory.panels, steps_fit, static_cast<double>(steps_fit) * dt, dt, memory.surfaces - 1, lo)
+          : fmt::format("not even one step at {} panels fits; for {} steps at most {} panels a step", memory.panels,
+                        memory.surfaces - 1, lo);
+  throw ResourceError(fmt::format(
+      "{}: level 3-4: the history of past wetted surfaces would take {:.1f} MiB ({} surfaces of {} panels{}, {} bytes "
+      "each) and the Rankine systems {:.1f} MiB, {:.1f} MiB in all, over the budget of {:.1f} MiB ({}); {}: shorten "
+      "the run (time.duration), use fewer panels (hull.panels_length, hull.panels_girth), or raise the budget",
+      source, static_cast<double>(memory.history) / mib, memory.surfaces, memory.panels,
+      memory.waterline_segments > 0 ? fmt::format(" and {} waterline segments", memory.waterline_segments) : std::string(),
+      memory.per_step, static_cast<double>(memory.matrices) / mib, static_cast<double>(memory.total()) / mib,
+      static_cast<double>(budget.bytes) / mib, budget.source, fit));
+}
+
 MemoryBudget memory_budget(const std::string& memory_limit) {
-  constexpr double mib = 1048576.0;
   if (memory_limit.empty()) {
     const std::size_t available = available_memory();
     if (available == 0) return {std::size_t{4} << 30, "the default of 4 GiB (/proc/meminfo unreadable); --memory-limit sets it"};

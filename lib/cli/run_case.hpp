@@ -56,6 +56,30 @@ struct MemoryBudget {
 };
 MemoryBudget memory_budget(const std::string& memory_limit);
 
+/// Levels 3–4: the memory of the run estimated before it starts (issue 8). The part that grows with
+/// the run is the history of past wetted surfaces bem::BodyNonlinearSolver keeps, one
+/// bem::PastSurface per accepted step (t = 0 and every step): per panel its collocation point (3
+/// doubles), strength, density, 4 corners (12), near-pair distance and radius (19 doubles), per
+/// waterline segment at forward speed a point and a strength (4); with it, per step, the samples the
+/// simulation keeps (motion::TimeSample), the force model's mesh record and memory force, and the
+/// driver's 16 time-series columns. The current mesh's Rankine system (P, A, D_x and the LU of A, N × N
+/// each) is counted twice: the next step's is assembled while it lives.
+struct Level3Memory {
+  long panels = 0;              ///< panels per step (the mean wetted mesh's: the re-panelised meshes keep its counts)
+  long waterline_segments = 0;  ///< waterline segments per step at forward speed (0 at zero speed)
+  int surfaces = 0;             ///< past surfaces the run stores: steps + 1
+  std::size_t per_step = 0;     ///< bytes one accepted step adds [B]
+  std::size_t history = 0;      ///< surfaces × per_step [B]
+  std::size_t matrices = 0;     ///< the Rankine systems [B]
+  [[nodiscard]] std::size_t total() const noexcept { return history + matrices; }
+};
+Level3Memory level3_memory(long panels, long waterline_segments, int steps);
+
+/// Refuses (seakeep::ResourceError, exit status 9) a level-3/4 run whose level3_memory() exceeds the
+/// budget, before the first step, with the numbers: panels, steps, bytes, the budget and its source,
+/// and what would fit (the steps and duration at this mesh, the panels for this run length).
+void check_level3_memory(const Level3Memory& memory, const MemoryBudget& budget, double dt, const std::string& source);
+
 /// The columns of OUT/timeseries.csv, in order (docs/outputs.md).
 const std::vector<std::string>& timeseries_columns();
 

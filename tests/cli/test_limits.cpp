@@ -2,6 +2,7 @@
 // Limits (issue 8): the memory a run needs (the convolution history, the influence matrices and the
 // memory sum) is computed before it starts and checked against a budget (--memory-limit, else 90 %
 // of MemAvailable); a run over it is refused with the numbers and what would fit (exit status 9).
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <seakeep/bem/convolution_history.hpp>
 #include <seakeep/core/watchdog.hpp>
@@ -111,4 +113,50 @@ TEST_CASE("limits: seakeep run is refused over --memory-limit and runs with --si
   CHECK(fs::exists(single / "run" / "summary.json"));
   CHECK(run_cli(small, bad, "--memory-limit lots") == 2);
   CHECK(slurp(bad / "stderr.txt").find("--memory-limit 'lots'") != std::string::npos);
+}
+
+TEST_CASE("limits: a level-3 run whose past-surface history would not fit is refused before the first step",
+          "[cli][limits][level3]") {
+  // fig06 (Wigley, Fn 0.2) at level 3 on 12 × 3 panels per side (72 panels, 24 waterline segments at
+  // speed) for 9 s at dt 0.3: 31 stored surfaces (the harmonic summary needs one encounter period, 6 s).
+  const std::vector<std::string> small = {"level=3", "time.duration=9.0", "time.dt=0.3", "output.transient=0",
+                                          "hull.panels_length=12", "hull.panels_girth=3"};
+  const cli::Level3Memory estimate = cli::level3_memory(72, 24, 30);
+  // Per surface at least the doubles the solver keeps: points and strengths of the 96 sources (4 each)
+  // and 15 per panel (density, 4 corners, near distance, radius): 1464 doubles.
+  CHECK(estimate.per_step >= 1464 * sizeof(double));
+  CHECK(estimate.per_step < 1464 * sizeof(double) * 12 / 10);  // the rest is small beside them
+  CHECK(estimate.history == 31 * estimate.per_step);
+  CHECK(estimate.matrices == 2 * 4 * 72 * 72 * sizeof(double));  // 324 KiB
+  const std::size_t budget = 644 * 1024;                           // --memory-limit 644K
+  CHECK(estimate.total() > budget);
+  const fs::path refused = scratch("level3_refused"), offered = scratch("level3_offered"), generous = scratch("level3_generous");
+  CHECK(run_cli(small, refused, "--memory-limit 644K") == 9);
+  const std::string err = slurp(refused / "stderr.txt");
+  INFO(err);
+  CHECK(err.find("history of past wetted surfaces") != std::string::npos);
+  CHECK(err.find("31 surfaces of 72 panels and 24 waterline segments") != std::string::npos);
+  CHECK(err.find(fmt::format("{} bytes each", estimate.per_step)) != std::string::npos);
+  CHECK(err.find("budget of 0.6 MiB (--memory-limit 644K)") != std::string::npos);
+  CHECK_FALSE(fs::exists(refused / "run" / "timeseries.csv"));  // before the first step and any output
+  // What the message offers at this mesh fits, and one step more would not: that many steps run
+  // under the same budget.
+  std::smatch m;
+  REQUIRE(std::regex_search(err, m, std::regex("at 72 panels at most ([0-9]+) steps")));
+  const int fitting = std::stoi(m[1]);
+  CHECK(cli::level3_memory(72, 24, fitting).total() <= budget);
+  CHECK(cli::level3_memory(72, 24, fitting + 1).total() > budget);
+  CHECK(fitting >= 20);
+  CHECK(fitting < 30);
+  std::vector<std::string> shorter = small;
+  shorter[1] = fmt::format("time.duration={:.1f}", 0.3 * fitting);
+  CHECK(run_cli(shorter, offered, "--memory-limit 644K") == 0);
+  // And the panels it offers for the 30 steps fit them.
+  REQUIRE(std::regex_search(err, m, std::regex("for 30 steps at most ([0-9]+) panels")));
+  const long panels = std::stol(m[1]);
+  CHECK(panels < 72);
+  CHECK(cli::level3_memory(panels, std::lround(static_cast<double>(panels) / 3.0), 30).total() <= budget);
+  // A generous budget runs the whole case.
+  CHECK(run_cli(small, generous, "--memory-limit 1G") == 0);
+  CHECK(fs::exists(generous / "run" / "summary.json"));
 }
