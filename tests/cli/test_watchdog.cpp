@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The time-loop watchdog's cases beyond the non-finite state and the motion bound (issue 8): a
-// singular influence matrix (exit status 6), a wetted surface that vanishes or loses its waterline
+// singular influence matrix (exit status 6: a duplicated panel, and a thin plate by the condition estimate), a wetted surface that vanishes or loses its waterline
 // at level 2 (7), a Fenton wave that does not converge (8), and the status of every watchdog and
 // limit error (docs/robustness.md, "Exit statuses").
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -99,6 +100,96 @@ TEST_CASE("watchdog: a duplicated panel makes the influence matrix singular in e
   // The undoubled mesh is well conditioned: the check does not fire on a good mesh.
   const bem::RankineSystem good = bem::assemble_rankine(bem::prepare_panels(wigley));
   CHECK(good.rcond > 1e-4);
+}
+
+namespace {
+
+/// A thin rectangular plate, −1 ≤ x ≤ 1, −½ ≤ y ≤ ½, its mid-plane at z = −1 and thickness `gap`:
+/// the top face (normal up) in 8 × 4 panels, the bottom face (normal down) in 7 × 4, so that no
+/// collocation point of one face lies over one of the other (the nearest pair is 0.018 m apart
+/// horizontally, far beyond the duplicate check's 1e-6 of a panel's size).
+geometry::PanelMesh thin_plate(double gap) {
+  const int top_x = 8, bottom_x = 7, ny = 4;
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int, 4>> quads;
+  auto face = [&](int nx, double z, bool up) {
+    const int base = static_cast<int>(vertices.size());
+    for (int j = 0; j <= ny; ++j) {
+      for (int i = 0; i <= nx; ++i) vertices.emplace_back(-1.0 + 2.0 * i / nx, -0.5 + 1.0 * j / ny, z);
+    }
+    for (int j = 0; j < ny; ++j) {
+      for (int i = 0; i < nx; ++i) {
+        const int a = base + j * (nx + 1) + i, b = a + 1, c = a + nx + 2, d = a + nx + 1;
+        quads.push_back(up ? std::array<int, 4>{a, b, c, d} : std::array<int, 4>{a, d, c, b});
+      }
+    }
+  };
+  face(top_x, -1.0 + 0.5 * gap, true);
+  face(bottom_x, -1.0 - 0.5 * gap, false);
+  Points v(static_cast<Index>(vertices.size()), 3);
+  for (std::size_t k = 0; k < vertices.size(); ++k) v.row(static_cast<Index>(k)) = vertices[k].transpose();
+  geometry::PanelIndices p(static_cast<Index>(quads.size()), 4);
+  for (std::size_t k = 0; k < quads.size(); ++k) {
+    for (int c = 0; c < 4; ++c) p(static_cast<Index>(k), c) = quads[k][static_cast<std::size_t>(c)];
+  }
+  return geometry::make_mesh(v, p, fmt::format("thin plate, gap {:g} m", gap));
+}
+
+}  // namespace
+
+TEST_CASE("watchdog: a thin plate makes the influence matrix singular by the condition estimate, and the error names "
+          "the panel",
+          "[cli][watchdog]") {
+  // The source formulation cannot represent a body of zero thickness: σ = +1 on the top face and −1
+  // on the bottom (a charged capacitor) has no normal velocity outside it, to O(gap / size) from
+  // the edges. The reciprocal condition of A therefore falls with the gap, while no two collocation
+  // points coincide: the condition estimate, not the duplicate check, must find it.
+  const geometry::PanelMesh reference = thin_plate(1e-3);
+  REQUIRE(reference.panel_count() == 60);
+  for (Index i = 0; i < reference.panel_count(); ++i) {
+    CHECK(reference.normal(i).z() == Approx(i < 32 ? 1.0 : -1.0));  // out of the body: up on top, down below
+  }
+  std::vector<double> rcond;
+  for (const double gap : {1e-2, 1e-4, 1e-6}) {
+    const bem::RankineSystem sys = bem::assemble_rankine(bem::prepare_panels(thin_plate(gap)));
+    rcond.push_back(sys.rcond);
+  }
+  INFO("rcond at gaps 1e-2, 1e-4, 1e-6 m: " << rcond[0] << ", " << rcond[1] << ", " << rcond[2]);
+  CHECK(rcond[2] > 1e-12);  // still solved
+  // Each hundredfold thinner plate: an estimate at least a hundredfold and at most 10⁴-fold smaller
+  // (measured: 467× and 253×, about gap^1.3).
+  for (std::size_t k = 0; k + 1 < rcond.size(); ++k) {
+    CHECK(rcond[k] / rcond[k + 1] > 1e2);
+    CHECK(rcond[k] / rcond[k + 1] < 1e4);
+  }
+  // Thinner still, below the 1e-12 limit: refused with exit status 6 by the condition estimate, which
+  // is then in proportion to the gap (0.162 gap/m from 1e-11 to 2e-13 m).
+  std::vector<double> refused;
+  for (const double gap : {3e-12, 3e-13}) {
+    const bem::BemPanels panels = bem::prepare_panels(thin_plate(gap));
+    try {
+      (void)bem::assemble_rankine(panels);
+      FAIL("the influence matrix of a plate " << gap << " m thin was accepted");
+    } catch (const SingularSystemError& e) {
+      const std::string what = e.what();
+      INFO(what);
+      CHECK(exit_status(e) == 6);
+      CHECK(e.rcond() <= 1e-12);
+      CHECK(e.rcond() > 0.0);
+      refused.push_back(e.rcond());
+      CHECK(what.find("singular or ill-conditioned") != std::string::npos);
+      CHECK(what.find("the limit is 1e-12") != std::string::npos);
+      CHECK(what.find("duplicated or overlapping") == std::string::npos);  // not the duplicate path
+      // It names the source panel of the smallest pivot, one of the plate's, and its collocation point.
+      REQUIRE(e.panel() >= 0);
+      REQUIRE(e.panel() < panels.size());
+      CHECK(what.find(fmt::format("hull panel {} (collocation point ({:.6g}, {:.6g}, {:.6g}) m)", e.panel(),
+                                  panels.collocation(e.panel(), 0), panels.collocation(e.panel(), 1),
+                                  panels.collocation(e.panel(), 2))) != std::string::npos);
+    }
+  }
+  REQUIRE(refused.size() == 2);
+  CHECK(refused[0] / refused[1] == Approx(10.0).epsilon(0.05));
 }
 
 TEST_CASE("watchdog: level 2, a hull thrown out of the water stops with the wetted surface vanished",
