@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Files and folders of the command-line tests (tests/cli): the scratch folders the runs write into
-// and the files they read back. One copy for every test file of the folder.
+// and the files they read back, and `seakeep run` of an example case. One copy for every test file
+// of the folder.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -37,6 +41,20 @@ inline std::filesystem::path scratch(const std::string& group, const std::string
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+/// `seakeep run` of examples/cases/<case_name> on one OpenMP thread, --quiet, with extra options and
+/// --set overrides, into <out>/run (its stderr into <out>/stderr.txt); the exit status (-1 when it
+/// did not exit).
+inline int run_cli(const std::string& case_name, const std::vector<std::string>& overrides, const std::filesystem::path& out,
+                   const std::string& options = "") {
+  const std::string source_dir = std::filesystem::path(SEAKEEP_DATA_DIR).parent_path().string();
+  std::string command = "OMP_NUM_THREADS=1 \"" + std::string(SEAKEEP_CLI_EXE) + "\" run \"" + source_dir +
+                        "/examples/cases/" + case_name + "\" --quiet " + options;
+  for (const auto& o : overrides) command += " --set " + o;
+  command += " --out \"" + (out / "run").string() + "\" 2> \"" + (out / "stderr.txt").string() + "\"";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace seakeep::cli_test

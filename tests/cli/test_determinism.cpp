@@ -73,6 +73,19 @@ std::vector<std::vector<double>> csv_values(const std::string& text) {
   return rows;
 }
 
+/// Every sample of an in-process run (on the OpenMP threads the caller set; the panel values, valid
+/// only inside the callback, dropped), the thread count then restored to the default.
+std::vector<motion::TimeSample> samples_of(const motion::SimulationSetup& s) {
+  std::vector<motion::TimeSample> samples;
+  motion::simulate(s, [&](const motion::TimeSample& t) {
+    motion::TimeSample copy = t;
+    copy.panel_potential = nullptr;
+    samples.push_back(copy);
+  });
+  omp_set_num_threads(omp_get_num_procs());
+  return samples;
+}
+
 /// The in-process twin of the small irregular case (Wigley at rest in an ITTC sea), full precision.
 std::vector<motion::TimeSample> simulate_small(int threads) {
   omp_set_num_threads(threads);
@@ -88,14 +101,7 @@ std::vector<motion::TimeSample> simulate_small(int threads) {
   s.duration = 4.0;
   s.wetted_mesh = {16, 4};
   s.fk_mesh = {16, 8};
-  std::vector<motion::TimeSample> samples;
-  motion::simulate(s, [&](const motion::TimeSample& t) {
-    motion::TimeSample copy = t;
-    copy.panel_potential = nullptr;
-    samples.push_back(copy);
-  });
-  omp_set_num_threads(omp_get_num_procs());
-  return samples;
+  return samples_of(s);
 }
 
 // The Fn 0.2 main-job case (examples/cases/fig06: Wigley, head regular waves λ/L 1.2, kA 0.08, 12 s
@@ -120,14 +126,7 @@ std::vector<motion::TimeSample> simulate_forward(int threads) {
   s.duration = 8.0;
   s.wetted_mesh = {16, 4};
   s.fk_mesh = {16, 8};
-  std::vector<motion::TimeSample> samples;
-  motion::simulate(s, [&](const motion::TimeSample& t) {
-    motion::TimeSample copy = t;
-    copy.panel_potential = nullptr;
-    samples.push_back(copy);
-  });
-  omp_set_num_threads(omp_get_num_procs());
-  return samples;
+  return samples_of(s);
 }
 
 /// Largest |a − b| / scale over a channel, scale = the channel's largest |value| (so a channel that
@@ -137,6 +136,28 @@ double channel_mismatch(const std::vector<double>& a, const std::vector<double>&
   for (std::size_t i = 0; i < a.size(); ++i) scale = std::max({scale, std::abs(a[i]), std::abs(b[i])});
   for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
   return scale > 0.0 ? worst / scale : worst;
+}
+
+/// One channel of a run: get(sample) for every sample.
+template <class Get>
+std::vector<double> channel(const std::vector<motion::TimeSample>& samples, Get get) {
+  std::vector<double> out;
+  out.reserve(samples.size());
+  for (const motion::TimeSample& s : samples) out.push_back(get(s));
+  return out;
+}
+
+/// The displacement, velocity and acceleration of a DOF of a serial and a parallel run agree to 1e-12
+/// of each channel's scale.
+void check_motions_agree(const std::vector<motion::TimeSample>& serial, const std::vector<motion::TimeSample>& parallel,
+                         int dof) {
+  const auto displacement = [dof](const motion::TimeSample& s) { return s.displacement[dof]; };
+  const auto velocity = [dof](const motion::TimeSample& s) { return s.velocity[dof]; };
+  const auto acceleration = [dof](const motion::TimeSample& s) { return s.acceleration[dof]; };
+  INFO("dof " << dof);
+  CHECK(channel_mismatch(channel(serial, displacement), channel(parallel, displacement)) <= 1e-12);
+  CHECK(channel_mismatch(channel(serial, velocity), channel(parallel, velocity)) <= 1e-12);
+  CHECK(channel_mismatch(channel(serial, acceleration), channel(parallel, acceleration)) <= 1e-12);
 }
 
 }  // namespace
@@ -185,20 +206,9 @@ TEST_CASE("simulate: 1 and 2 OpenMP threads agree to 1e-12 relative at full prec
     REQUIRE(parallel.size() == serial.size());
     bool moved = false;
     for (int dof : {2, 4}) {  // heave and pitch, the free DOFs
-      std::vector<double> a, b, va, vb, fa, fb;
-      for (std::size_t i = 0; i < serial.size(); ++i) {
-        a.push_back(serial[i].displacement[dof]);
-        b.push_back(parallel[i].displacement[dof]);
-        va.push_back(serial[i].velocity[dof]);
-        vb.push_back(parallel[i].velocity[dof]);
-        fa.push_back(serial[i].acceleration[dof]);
-        fb.push_back(parallel[i].acceleration[dof]);
-      }
+      const auto a = channel(serial, [dof](const motion::TimeSample& t) { return t.displacement[dof]; });
       moved = moved || *std::max_element(a.begin(), a.end()) > 0.0;
-      INFO("dof " << dof);
-      CHECK(channel_mismatch(a, b) <= 1e-12);
-      CHECK(channel_mismatch(va, vb) <= 1e-12);
-      CHECK(channel_mismatch(fa, fb) <= 1e-12);
+      check_motions_agree(serial, parallel, dof);
     }
     CHECK(moved);  // the sea does excite the hull, so the comparison is not of zeros
   }
@@ -242,25 +252,16 @@ TEST_CASE("simulate at Fn 0.2: 1 and 2 OpenMP threads agree to 1e-12 relative at
   REQUIRE(parallel.size() == serial.size());
   double largest = 0.0;
   for (int dof : {2, 4}) {
-    std::vector<double> a, b, va, vb, fa, fb, ma, mb;
-    for (std::size_t i = 0; i < serial.size(); ++i) {
-      a.push_back(serial[i].displacement[dof]);
-      b.push_back(parallel[i].displacement[dof]);
-      va.push_back(serial[i].velocity[dof]);
-      vb.push_back(parallel[i].velocity[dof]);
-      fa.push_back(serial[i].acceleration[dof]);
-      fb.push_back(parallel[i].acceleration[dof]);
-      ma.push_back(serial[i].forces.memory[dof]);
-      mb.push_back(parallel[i].forces.memory[dof]);
-      largest = std::max(largest, std::abs(a.back()));
-    }
+    const auto displacement = [dof](const motion::TimeSample& t) { return t.displacement[dof]; };
+    const auto acceleration = [dof](const motion::TimeSample& t) { return t.acceleration[dof]; };
+    const auto memory = [dof](const motion::TimeSample& t) { return t.forces.memory[dof]; };
+    const auto a = channel(serial, displacement), b = channel(parallel, displacement);
+    for (double v : a) largest = std::max(largest, std::abs(v));
+    check_motions_agree(serial, parallel, dof);
     INFO("dof " << dof);
-    CHECK(channel_mismatch(a, b) <= 1e-12);
-    CHECK(channel_mismatch(va, vb) <= 1e-12);
-    CHECK(channel_mismatch(fa, fb) <= 1e-12);
-    CHECK(channel_mismatch(ma, mb) <= 1e-12);
+    CHECK(channel_mismatch(channel(serial, memory), channel(parallel, memory)) <= 1e-12);
     CHECK(a == b);  // bit for bit
-    CHECK(fa == fb);
+    CHECK(channel(serial, acceleration) == channel(parallel, acceleration));
   }
   CHECK(largest > 1e-4);  // the hull moves (metres, radians): the comparison is not of zeros
 }

@@ -1,18 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // Limits (issue 8): the memory a run needs (the convolution history, the influence matrices and the
 // memory sum) is computed before it starts and checked against a budget (--memory-limit, else 90 %
-// of MemAvailable); a run over it is refused with the numbers and what would fit (exit status 9).
+// of MemAvailable); a run over it is refused with the numbers and what would fit (exit status 9); at
+// levels 3-4 the history of past wetted surfaces likewise.
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
@@ -26,23 +23,16 @@
 #include "run_case.hpp"
 
 namespace fs = std::filesystem;
+using seakeep::cli_test::run_cli;
 using seakeep::cli_test::slurp;
 using namespace seakeep;
 
 namespace {
 
-const std::string source_dir = fs::path(SEAKEEP_DATA_DIR).parent_path().string();
-
 fs::path scratch(const std::string& name) { return seakeep::cli_test::scratch("limits", name); }
 
-int run_cli(const std::vector<std::string>& overrides, const fs::path& out, const std::string& options) {
-  std::string command = "OMP_NUM_THREADS=1 \"" + std::string(SEAKEEP_CLI_EXE) + "\" run \"" + source_dir +
-                        "/examples/cases/fig06_wigley_fn020_wl12_ka008.toml\" --quiet " + options;
-  for (const auto& o : overrides) command += " --set " + o;
-  command += " --out \"" + (out / "run").string() + "\" 2> \"" + (out / "stderr.txt").string() + "\"";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+/// The main job's case (examples/cases), run by cli_test::run_cli.
+const std::string fig06 = "fig06_wigley_fn020_wl12_ka008.toml";
 
 }  // namespace
 
@@ -102,16 +92,16 @@ TEST_CASE("limits: seakeep run is refused over --memory-limit and runs with --si
   const std::vector<std::string> small = {"time.duration=8.0", "output.transient=0", "hull.panels_length=16",
                                           "hull.panels_girth=4"};
   const fs::path refused = scratch("refused"), single = scratch("single"), bad = scratch("bad");
-  CHECK(run_cli(small, refused, "--memory-limit 25M") == 9);
+  CHECK(run_cli(fig06, small, refused, "--memory-limit 25M") == 9);
   const std::string err = slurp(refused / "stderr.txt");
   INFO(err);
   CHECK(err.find("budget of 25.0 MiB") != std::string::npos);
   CHECK(err.find("--memory-limit 25M") != std::string::npos);
   CHECK(err.find("--single-storage") != std::string::npos);
   CHECK_FALSE(fs::exists(refused / "run" / "timeseries.csv"));
-  CHECK(run_cli(small, single, "--memory-limit 25M --single-storage") == 0);
+  CHECK(run_cli(fig06, small, single, "--memory-limit 25M --single-storage") == 0);
   CHECK(fs::exists(single / "run" / "summary.json"));
-  CHECK(run_cli(small, bad, "--memory-limit lots") == 2);
+  CHECK(run_cli(fig06, small, bad, "--memory-limit lots") == 2);
   CHECK(slurp(bad / "stderr.txt").find("--memory-limit 'lots'") != std::string::npos);
 }
 
@@ -131,7 +121,7 @@ TEST_CASE("limits: a level-3 run whose past-surface history would not fit is ref
   const std::size_t budget = 644 * 1024;                           // --memory-limit 644K
   CHECK(estimate.total() > budget);
   const fs::path refused = scratch("level3_refused"), offered = scratch("level3_offered"), generous = scratch("level3_generous");
-  CHECK(run_cli(small, refused, "--memory-limit 644K") == 9);
+  CHECK(run_cli(fig06, small, refused, "--memory-limit 644K") == 9);
   const std::string err = slurp(refused / "stderr.txt");
   INFO(err);
   CHECK(err.find("history of past wetted surfaces") != std::string::npos);
@@ -150,13 +140,13 @@ TEST_CASE("limits: a level-3 run whose past-surface history would not fit is ref
   CHECK(fitting < 30);
   std::vector<std::string> shorter = small;
   shorter[1] = fmt::format("time.duration={:.1f}", 0.3 * fitting);
-  CHECK(run_cli(shorter, offered, "--memory-limit 644K") == 0);
+  CHECK(run_cli(fig06, shorter, offered, "--memory-limit 644K") == 0);
   // And the panels it offers for the 30 steps fit them.
   REQUIRE(std::regex_search(err, m, std::regex("for 30 steps at most ([0-9]+) panels")));
   const long panels = std::stol(m[1]);
   CHECK(panels < 72);
   CHECK(cli::level3_memory(panels, std::lround(static_cast<double>(panels) / 3.0), 30).total() <= budget);
   // A generous budget runs the whole case.
-  CHECK(run_cli(small, generous, "--memory-limit 1G") == 0);
+  CHECK(run_cli(fig06, small, generous, "--memory-limit 1G") == 0);
   CHECK(fs::exists(generous / "run" / "summary.json"));
 }

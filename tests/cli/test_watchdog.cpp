@@ -1,20 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 // The time-loop watchdog's cases beyond the non-finite state and the motion bound (issue 8): a
-// singular influence matrix (exit status 6: a duplicated panel, and a thin plate by the condition estimate), a wetted surface that vanishes or loses its waterline
-// at level 2 (7), a Fenton wave that does not converge (8), and the status of every watchdog and
+// singular influence matrix (exit status 6: a duplicated panel, and a thin plate by the condition
+// estimate), a wetted surface that vanishes or loses its waterline at level 2 (7), a Fenton wave that does not converge (8), and the status of every watchdog and
 // limit error (docs/robustness.md, "Exit statuses").
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 
@@ -27,25 +23,13 @@
 #include "cli_files.hpp"
 
 namespace fs = std::filesystem;
+using seakeep::cli_test::run_cli;
 using seakeep::cli_test::slurp;
 using namespace seakeep;
 
 namespace {
 
-const std::string source_dir = fs::path(SEAKEEP_DATA_DIR).parent_path().string();
-
 fs::path scratch(const std::string& name) { return seakeep::cli_test::scratch("watchdog", name); }
-
-/// `seakeep run` of examples/cases/<case_name> with overrides and extra options; the exit status.
-int run_cli(const std::string& case_name, const std::vector<std::string>& overrides, const fs::path& out,
-            const std::string& options = "") {
-  std::string command = "OMP_NUM_THREADS=1 \"" + std::string(SEAKEEP_CLI_EXE) + "\" run \"" + source_dir +
-                        "/examples/cases/" + case_name + "\" --quiet " + options;
-  for (const auto& o : overrides) command += " --set " + o;
-  command += " --out \"" + (out / "run").string() + "\" 2> \"" + (out / "stderr.txt").string() + "\"";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 /// The Wigley at level 2 in calm water, thrown up or down by an initial heave velocity.
 motion::SimulationSetup thrown_hull(double heave_velocity) {
