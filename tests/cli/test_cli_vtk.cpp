@@ -245,6 +245,47 @@ TEST_CASE("run --vtk-every at levels 3 and 4 writes every written step's own wet
   }
 }
 
+TEST_CASE("run --vtk-every at level 3 follows the panel count as the re-panelised mesh changes", "[cli][vtk][level3]") {
+  // The main job's case (Wigley, Fn 0.2, kA 0.08, ramped over 12 s) at level 3 on 12 × 3 panels a side,
+  // dt 0.2 for 12 s: the mesh has 72 quadrilaterals at rest and, at t = 12 s, 68 panels of which 4
+  // are triangles (a station whose wetted girth has shrunk gets fewer girth panels).
+  const fs::path dir = fresh_dir("vtk_level3_fig06");
+  REQUIRE(seakeep::cli_test::run_cli("fig06_wigley_fn020_wl12_ka008.toml",
+                                     {"level=3", "hull.panels_length=12", "hull.panels_girth=3", "time.duration=12",
+                                      "time.dt=0.2", "output.transient=0"},
+                                     dir, "--vtk-every 30") == 0);
+  const fs::path out = dir / "run";
+  const auto files = attributes(read_text(out / "run.pvd"), "file");
+  REQUIRE(files.size() == 6);  // samples 0, 30, 60
+  std::smatch m;
+  const std::string summary = read_text(out / "summary.json");
+  REQUIRE(std::regex_search(summary, m, std::regex("\"wetted_meshes\": \\{\"panels\": \\[([0-9]+), ([0-9]+)\\]")));
+  std::vector<int> counts;
+  int triangles = 0;
+  for (std::size_t k = 0; k < files.size(); k += 2) {
+    INFO(files[k]);
+    const std::string hull = read_text(out / files[k]);
+    const int polys = std::stoi(attributes(hull, "NumberOfPolys").at(0));
+    counts.push_back(polys);
+    CHECK(data_array(hull, "phi").size() == static_cast<std::size_t>(polys));  // the model's panels at that step
+    CHECK(polys >= std::stoi(m[1].str()));
+    CHECK(polys <= std::stoi(m[2].str()));
+    const auto offsets = data_array(hull, "offsets");
+    REQUIRE(offsets.size() == static_cast<std::size_t>(polys));
+    for (std::size_t q = 0; q < offsets.size(); ++q) {
+      const double corners = offsets[q] - (q == 0 ? 0.0 : offsets[q - 1]);
+      CHECK((corners == 3.0 || corners == 4.0));
+      triangles += corners == 3.0 ? 1 : 0;
+    }
+    const auto xyz = data_array(hull, "");
+    for (std::size_t v = 2; v < xyz.size(); v += 3) CHECK(xyz[v] <= 1e-9);  // below z = 0
+    for (double p : data_array(hull, "pressure")) CHECK(std::isfinite(p));
+  }
+  CHECK(counts.front() == 72);
+  CHECK(counts.back() < counts.front());  // the count changed from file to file
+  CHECK(triangles > 0);
+}
+
 TEST_CASE("timeseries.csv and summary.json are what docs/outputs.md says", "[cli][docs]") {
   const fs::path dir = fresh_dir("outputs");
   REQUIRE(run_tiny(dir, "") == 0);
