@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Limits (issue 8): the memory a run needs (the convolution history, the influence matrices and the
 // memory sum) is computed before it starts and checked against a budget (--memory-limit, else 90 %
-// of MemAvailable); a run over it is refused with the numbers and what would fit (exit status 9).
-#include <cstdlib>
+// of MemAvailable); a run over it is refused with the numbers and what would fit (exit status 9); at
+// levels 3-4 the history of past wetted surfaces likewise.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -10,10 +11,8 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <seakeep/bem/convolution_history.hpp>
 #include <seakeep/core/watchdog.hpp>
@@ -24,23 +23,16 @@
 #include "run_case.hpp"
 
 namespace fs = std::filesystem;
+using seakeep::cli_test::run_cli;
 using seakeep::cli_test::slurp;
 using namespace seakeep;
 
 namespace {
 
-const std::string source_dir = fs::path(SEAKEEP_DATA_DIR).parent_path().string();
-
 fs::path scratch(const std::string& name) { return seakeep::cli_test::scratch("limits", name); }
 
-int run_cli(const std::vector<std::string>& overrides, const fs::path& out, const std::string& options) {
-  std::string command = "OMP_NUM_THREADS=1 \"" + std::string(SEAKEEP_CLI_EXE) + "\" run \"" + source_dir +
-                        "/examples/cases/fig06_wigley_fn020_wl12_ka008.toml\" --quiet " + options;
-  for (const auto& o : overrides) command += " --set " + o;
-  command += " --out \"" + (out / "run").string() + "\" 2> \"" + (out / "stderr.txt").string() + "\"";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+/// The main job's case (examples/cases), run by cli_test::run_cli.
+const std::string fig06 = "fig06_wigley_fn020_wl12_ka008.toml";
 
 }  // namespace
 
@@ -100,15 +92,61 @@ TEST_CASE("limits: seakeep run is refused over --memory-limit and runs with --si
   const std::vector<std::string> small = {"time.duration=8.0", "output.transient=0", "hull.panels_length=16",
                                           "hull.panels_girth=4"};
   const fs::path refused = scratch("refused"), single = scratch("single"), bad = scratch("bad");
-  CHECK(run_cli(small, refused, "--memory-limit 25M") == 9);
+  CHECK(run_cli(fig06, small, refused, "--memory-limit 25M") == 9);
   const std::string err = slurp(refused / "stderr.txt");
   INFO(err);
   CHECK(err.find("budget of 25.0 MiB") != std::string::npos);
   CHECK(err.find("--memory-limit 25M") != std::string::npos);
   CHECK(err.find("--single-storage") != std::string::npos);
   CHECK_FALSE(fs::exists(refused / "run" / "timeseries.csv"));
-  CHECK(run_cli(small, single, "--memory-limit 25M --single-storage") == 0);
+  CHECK(run_cli(fig06, small, single, "--memory-limit 25M --single-storage") == 0);
   CHECK(fs::exists(single / "run" / "summary.json"));
-  CHECK(run_cli(small, bad, "--memory-limit lots") == 2);
+  CHECK(run_cli(fig06, small, bad, "--memory-limit lots") == 2);
   CHECK(slurp(bad / "stderr.txt").find("--memory-limit 'lots'") != std::string::npos);
+}
+
+TEST_CASE("limits: a level-3 run whose past-surface history would not fit is refused before the first step",
+          "[cli][limits][level3]") {
+  // fig06 (Wigley, Fn 0.2) at level 3 on 12 × 3 panels per side (72 panels, 24 waterline segments at
+  // speed) for 9 s at dt 0.3: 31 stored surfaces (the harmonic summary needs one encounter period, 6 s).
+  const std::vector<std::string> small = {"level=3", "time.duration=9.0", "time.dt=0.3", "output.transient=0",
+                                          "hull.panels_length=12", "hull.panels_girth=3"};
+  const cli::Level3Memory estimate = cli::level3_memory(72, 24, 30);
+  // Per surface at least the doubles the solver keeps: points and strengths of the 96 sources (4 each)
+  // and 15 per panel (density, 4 corners, near distance, radius): 1464 doubles.
+  CHECK(estimate.per_step >= 1464 * sizeof(double));
+  CHECK(estimate.per_step < 1464 * sizeof(double) * 12 / 10);  // the rest is small beside them
+  CHECK(estimate.history == 31 * estimate.per_step);
+  CHECK(estimate.matrices == 2 * 4 * 72 * 72 * sizeof(double));  // 324 KiB
+  const std::size_t budget = 644 * 1024;                           // --memory-limit 644K
+  CHECK(estimate.total() > budget);
+  const fs::path refused = scratch("level3_refused"), offered = scratch("level3_offered"), generous = scratch("level3_generous");
+  CHECK(run_cli(fig06, small, refused, "--memory-limit 644K") == 9);
+  const std::string err = slurp(refused / "stderr.txt");
+  INFO(err);
+  CHECK(err.find("history of past wetted surfaces") != std::string::npos);
+  CHECK(err.find("31 surfaces of 72 panels and 24 waterline segments") != std::string::npos);
+  CHECK(err.find(fmt::format("{} bytes each", estimate.per_step)) != std::string::npos);
+  CHECK(err.find("budget of 0.6 MiB (--memory-limit 644K)") != std::string::npos);
+  CHECK_FALSE(fs::exists(refused / "run" / "timeseries.csv"));  // before the first step and any output
+  // What the message offers at this mesh fits, and one step more would not: that many steps run
+  // under the same budget.
+  std::smatch m;
+  REQUIRE(std::regex_search(err, m, std::regex("at 72 panels at most ([0-9]+) steps")));
+  const int fitting = std::stoi(m[1]);
+  CHECK(cli::level3_memory(72, 24, fitting).total() <= budget);
+  CHECK(cli::level3_memory(72, 24, fitting + 1).total() > budget);
+  CHECK(fitting >= 20);
+  CHECK(fitting < 30);
+  std::vector<std::string> shorter = small;
+  shorter[1] = fmt::format("time.duration={:.1f}", 0.3 * fitting);
+  CHECK(run_cli(fig06, shorter, offered, "--memory-limit 644K") == 0);
+  // And the panels it offers for the 30 steps fit them.
+  REQUIRE(std::regex_search(err, m, std::regex("for 30 steps at most ([0-9]+) panels")));
+  const long panels = std::stol(m[1]);
+  CHECK(panels < 72);
+  CHECK(cli::level3_memory(panels, std::lround(static_cast<double>(panels) / 3.0), 30).total() <= budget);
+  // A generous budget runs the whole case.
+  CHECK(run_cli(fig06, small, generous, "--memory-limit 1G") == 0);
+  CHECK(fs::exists(generous / "run" / "summary.json"));
 }
