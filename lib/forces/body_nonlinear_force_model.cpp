@@ -313,6 +313,7 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
     now.convolution = solver_.convolution_potential();
   }
   // The earlier steps' φ and v_n at this step's body-fixed points (eq. 21 on a re-meshed hull).
+  const bool dry_zero = options_.dry_points == DryPointRule::zero;
   std::vector<Eigen::VectorXd> phi_then, vn_then;
   for (const Accepted& a : previous_) {
     // x: the body-fixed points where the body was then; x_solved: where φ was solved for them then
@@ -337,8 +338,10 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
                                  options_.carry_neighbours);
     }
     for (Index i = 0; i < n; ++i) {
-      if (x_solved(i, 2) > 0.0) {  // dry then (above z = 0, level 4: above η_I): φ = 0 (METHOD.md §5)
-        phi[i] = 0.0;
+      // Dry then (above z = 0, level 4: above η_I): φ = 0 (METHOD.md §5, the default), or under
+      // DryPointRule::continued the earlier φ continued there (as computed above).
+      if (x_solved(i, 2) > 0.0) {
+        if (dry_zero) phi[i] = 0.0;
         ++profile_.dry_carried;
       }
     }

@@ -30,6 +30,21 @@ enum class KernelChoice {
   exact,      ///< green::transient_green (the level-1 default below 5·10⁶ evaluations)
 };
 
+/// The φ of an earlier step at a body-fixed point that was dry then (above z = 0; level 4: above
+/// η_I), in the backward difference of ∂φ/∂t at a panel that has (re-)entered the water.
+enum class DryPointRule {
+  /// φ = 0 there (Singh & Sen 2007, METHOD.md §5; the default). A panel whose centroid was dry at
+  /// the step before gets ∂φ/∂t ≈ 1.5 φ/Δt from the difference.
+  zero,
+  /// The earlier step's φ continued to the point: its Rankine part evaluated there exactly (the
+  /// 1/r − 1/r' sheet is defined and continuous above z = 0, odd about it) plus its convolution part
+  /// extrapolated by the local linear fit from that step's nearest wet points (bem::carry_to_points).
+  /// Consistent for a field smooth across the waterline. Measured on the Wigley fig06 case
+  /// (docs/validation.md, level 4): it reduces the re-entering panels' ∂φ/∂t outliers but removes neither
+  /// the rw2 spikes nor the breakdown, whose cause lies elsewhere; hence not the default.
+  continued,
+};
+
 /// What the level-3 model needs beyond the level-1/2 options.
 struct BodyNonlinearModelOptions {
   /// hull, mass, wave, Δt, steps, g, ρ, speed, steady_disturbance, waterline_integral, fk_mesh,
@@ -51,6 +66,8 @@ struct BodyNonlinearModelOptions {
   bool exact_rankine_carry = true;
   /// Neighbours of the local linear fit that carries φ to body-fixed points (bem::carry_to_points).
   int carry_neighbours = 6;
+  /// φ of an earlier step at the points that were dry then (default: the paper's 0).
+  DryPointRule dry_points = DryPointRule::zero;
   /// Level 4 (body exact): mesh below the incident surface η_I and solve on the mapped panels.
   bool body_exact = false;
   /// Level 4: the run stops (BodyExactBreakdown) when a mapped panel's normal makes more than this
@@ -107,7 +124,8 @@ struct BodyNonlinearProfile {
   int accepts = 0;
   int evaluations = 0;
   std::size_t kernel_evaluations = 0;
-  /// Collocation points that were dry at an earlier step whose φ was carried (φ taken as 0 there).
+  /// Collocation points that were dry at an earlier step whose φ was carried (φ taken as 0 there;
+  /// continued under DryPointRule::continued).
   int dry_carried = 0;
 };
 
@@ -129,7 +147,8 @@ struct BodyNonlinearProfile {
 /// there from the earlier mesh and its σ^m (bem::rankine_potential_at; this part carries the steady
 /// flow U n_x at speed, large and varying fast near the ends) plus its convolution part carried by a
 /// local linear fit (bem::carry_to_points), φ = 0 at points that were above z = 0 then (the paper's
-/// rule); v_n evaluated exactly there. On an unchanged mesh the bracket is level 1's ∂φ_mem/∂t to rounding.
+/// rule; options.dry_points = continued keeps the carried value there); v_n evaluated exactly there.
+/// On an unchanged mesh the bracket is level 1's ∂φ_mem/∂t to rounding.
 /// Level 4 (options.body_exact): the mesh is the hull below η_I; φ, σ and the Rankine system live on its
 /// map to z = 0 (panel for panel), v_n, the modes, A∞ and the pressures on the original panels; an
 /// earlier step's φ is evaluated at the body-fixed points mapped by that step's own η_I (dry above η_I).
