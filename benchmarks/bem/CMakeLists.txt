@@ -9,3 +9,6 @@ target_link_libraries(bench_memory PRIVATE seakeep::bem benchmark::benchmark Ope
 # The influence-matrix assembly through the block Green-function interface against the per-pair loop.
 add_executable(bench_assembly bench_assembly.cpp)
 target_link_libraries(bench_assembly PRIVATE seakeep::bem benchmark::benchmark OpenMP::OpenMP_CXX)
+# Where the level-3 memory coefficients' time goes (the solver's inner loop and the kernel by region).
+add_executable(bench_level3_kernel bench_level3_kernel.cpp)
+target_link_libraries(bench_level3_kernel PRIVATE seakeep::bem)

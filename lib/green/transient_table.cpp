@@ -115,6 +115,10 @@ std::vector<double> fit_patch(int nx, int ny, const std::function<std::array<dou
 }  // namespace
 
 TransientKernelTable::TransientKernelTable(double tolerance, double near_strip_width, int far_strips) {
+#if defined(SEAKEEP_TABLE_AVX2)
+  __builtin_cpu_init();
+  avx2_ = __builtin_cpu_supports("avx2") != 0;
+#endif
   near_width_ = near_strip_width;
   near_inv_width_ = 1.0 / near_strip_width;
   const double lambda_max = 0.25 * small_beta_max * small_beta_max;
@@ -227,7 +231,12 @@ TransientKernelTable::TransientKernelTable(double tolerance, double near_strip_w
       const std::size_t offset = data_.size();
       data_.insert(data_.end(), {mc, 1.0 / mh, has_osc ? 1.0 : 0.0, 0.0});
       data_.insert(data_.end(), alg.begin(), alg.end());
-      if (has_osc) data_.insert(data_.end(), osc.begin(), osc.end());
+      if (has_osc) {
+        // Stored lane order c_F, c_R, c_Z, d_F, d_R, d_Z, c_H, d_H (H last: the memory sums skip it).
+        constexpr std::size_t order[8] = {1, 2, 3, 5, 6, 7, 0, 4};
+        for (std::size_t q = 0; q < osc.size() / 8; ++q)
+          for (std::size_t l = 0; l < 8; ++l) data_.push_back(osc[q * 8 + order[l]]);
+      }
       ++far_patches_;
       for (int k = 0; k < ncell; ++k)
         index_[far_index_offset_ + static_cast<std::size_t>(js * mu_cells + first_cell + k)] =

@@ -118,13 +118,16 @@ inline void fast_sincos(double x, double& sin_x, double& cos_x) noexcept {
 typedef double packed2 __attribute__((vector_size(16)));
 #endif
 
-/// Σ_i Σ_j c[i][j][l] T_i(x) T_j(y) for l < L, L a multiple of 4 (Chebyshev tensor patch, lanes
+/// Σ_i Σ_j c[i][j][l] T_i(x) T_j(y) for l < L, L a multiple of 2 (Chebyshev tensor patch, lanes
 /// innermost). The products T_i T_j are formed first and the lanes summed as packed vectors into
 /// two interleaved accumulators, so the multiply–adds are independent and vectorised (a scalar or
 /// row-by-row Horner form measured 2–4× slower).
-template <int NX, int NY, int L>
+/// `stride` is the number of lanes stored per coefficient (≥ L): the first L of them are summed,
+/// so a caller may skip trailing lanes; each lane's sum is the same sequence of operations whatever
+/// L and stride are (bit-identical values).
+template <int NX, int NY, int L, int stride = L>
 inline void chebyshev_patch(const double* c, double x, double y, double* out) noexcept {
-  static_assert(L % 4 == 0 && NX >= 1 && NY >= 1, "lanes come in fours");
+  static_assert(L % 2 == 0 && stride >= L && NX >= 1 && NY >= 1, "lanes come in pairs");
   double tx[NX + 1], ty[NY + 1];
   tx[0] = 1.0;
   tx[1] = x;
@@ -145,7 +148,7 @@ inline void chebyshev_patch(const double* c, double x, double y, double* out) no
       const double t = tx[i] * ty[j];
       for (int v = 0; v < V; ++v) {
         packed2 cv;
-        std::memcpy(&cv, c + k * L + 2 * v, sizeof cv);
+        std::memcpy(&cv, c + k * stride + 2 * v, sizeof cv);
         if (k & 1)
           acc1[v] += cv * t;
         else
@@ -162,11 +165,49 @@ inline void chebyshev_patch(const double* c, double x, double y, double* out) no
   for (int i = 0; i <= NX; ++i)
     for (int j = 0; j <= NY; ++j) {
       const double t = tx[i] * ty[j];
-      for (int l = 0; l < L; ++l) acc[l] += c[(i * (NY + 1) + j) * L + l] * t;
+      for (int l = 0; l < L; ++l) acc[l] += c[(i * (NY + 1) + j) * stride + l] * t;
     }
   for (int l = 0; l < L; ++l) out[l] = acc[l];
 #endif
 }
+
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define SEAKEEP_TABLE_AVX2 1
+typedef double packed4 __attribute__((vector_size(32)));
+/// chebyshev_patch<NX, NY, 4> with the four lanes in one AVX register (the CPU must have AVX2:
+/// TransientKernelTable checks it at run time). Each lane is the same sequence of IEEE multiplies
+/// and adds as in the two-register form (target avx2 does not enable FMA contraction), so the
+/// values are bit-identical; it takes half the instructions (measured 2.0× on the patch alone).
+template <int NX, int NY>
+__attribute__((target("avx2"))) inline void chebyshev_patch4_avx2(const double* c, double x, double y,
+                                                                 double* out) noexcept {
+  double tx[NX + 1], ty[NY + 1];
+  tx[0] = 1.0;
+  tx[1] = x;
+  const double x2 = 2.0 * x, y2 = 2.0 * y;
+  for (int i = 2; i <= NX; ++i) tx[i] = x2 * tx[i - 1] - tx[i - 2];
+  ty[0] = 1.0;
+  ty[1] = y;
+  for (int j = 2; j <= NY; ++j) ty[j] = y2 * ty[j - 1] - ty[j - 2];
+  packed4 acc0 = {0.0, 0.0, 0.0, 0.0}, acc1 = {0.0, 0.0, 0.0, 0.0};
+#pragma GCC unroll 16
+  for (int i = 0; i <= NX; ++i) {
+#pragma GCC unroll 16
+    for (int j = 0; j <= NY; ++j) {
+      const int k = i * (NY + 1) + j;
+      const double t = tx[i] * ty[j];
+      packed4 cv;
+      std::memcpy(&cv, c + k * 4, sizeof cv);
+      if (k & 1)
+        acc1 += cv * t;
+      else
+        acc0 += cv * t;
+    }
+  }
+  const packed4 sum = acc0 + acc1;
+  std::memcpy(out, &sum, sizeof sum);
+}
+#endif
 
 }  // namespace detail
 
@@ -217,6 +258,19 @@ class TransientKernelTable {
     return out;
   }
 
+  /// Gf_t, ∂Gf_t/∂R, ∂Gf_t/∂Z as evaluate() gives them, bit for bit, without Gf (left 0): what the
+  /// memory sums need. Skips H's oscillatory lanes in the far patches (6 of 8 lanes summed).
+  /// Where the CPU has AVX2 the near patches are summed in one 4-wide register (same values).
+  TransientGreen evaluate_memory(double R, double Z, double t, double g = seakeep::default_gravity) const noexcept {
+#if defined(SEAKEEP_TABLE_AVX2)
+    if (avx2_) return evaluate_memory_avx2(R, Z, t, g);
+#endif
+    return evaluate_memory_impl<false>(R, Z, t, g);
+  }
+
+  /// Whether evaluate_memory uses the AVX2 form of the near patches on this CPU.
+  bool uses_avx2() const noexcept { return avx2_; }
+
   /// Number of patches (near, far) and bytes of coefficient data and index.
   std::size_t near_patches() const noexcept { return near_patches_; }
   std::size_t far_patches() const noexcept { return far_patches_; }
@@ -234,6 +288,34 @@ class TransientKernelTable {
   /// Patch header: μ centre, 2/μ-width, oscillatory flag (far only), padding.
   static constexpr int header = 4;
 
+  template <bool wide>
+  TransientGreen evaluate_memory_impl(double R, double Z, double t, double g) const noexcept {
+    const double r0 = std::sqrt(R * R + Z * Z);
+    TransientGreen out;
+    if (!(t > 0.0)) return out;
+    const double inv_r0 = 1.0 / r0;
+    const double mu = r0 > 0.0 ? std::fmin(1.0, std::fmax(0.0, -Z * inv_r0)) : 0.0;
+    const double s = r0 > 0.0 ? std::fmin(1.0, std::fabs(R) * inv_r0) : 1.0;
+    const double sg = std::sqrt(g * inv_r0);
+    const TransientKernel k = kernel_impl<false, wide>(mu, s, t * sg);
+    const double scale_t = 2.0 * sg * inv_r0;
+    out.Gf_t = scale_t * k.F;
+    out.dGft_dR = scale_t * inv_r0 * k.F_R;
+    out.dGft_dZ = scale_t * inv_r0 * k.F_Z;
+    return out;
+  }
+
+#if defined(SEAKEEP_TABLE_AVX2)
+  __attribute__((target("avx2"), noinline)) TransientGreen evaluate_memory_avx2(double R, double Z, double t,
+                                                                              double g) const noexcept {
+    return evaluate_memory_impl<true>(R, Z, t, g);
+  }
+#endif
+
+  /// with_H false: H is not formed where that saves work (the far patches' oscillatory lanes,
+  /// stored last for that reason: c_F, c_R, c_Z, d_F, d_R, d_Z, c_H, d_H); out.H is then unset.
+  /// wide: the near patch through detail::chebyshev_patch4_avx2 (only from evaluate_memory_avx2).
+  template <bool with_H = true, bool wide = false>
   TransientKernel kernel_impl(double mu, double s, double beta) const noexcept {
     TransientKernel out;
     if (!(beta > 0.0)) return out;
@@ -245,7 +327,15 @@ class TransientKernelTable {
       const double x = (mu - p[0]) * p[1];
       const double y = (lambda - near_width_ * (strip + 0.5)) * (2.0 * near_inv_width_);
       double v[4];
+#if defined(SEAKEEP_TABLE_AVX2)
+      if constexpr (wide) {
+        detail::chebyshev_patch4_avx2<near_deg_mu, near_deg_lambda>(p + header, x, y, v);
+      } else {
+        detail::chebyshev_patch<near_deg_mu, near_deg_lambda, 4>(p + header, x, y, v);
+      }
+#else
       detail::chebyshev_patch<near_deg_mu, near_deg_lambda, 4>(p + header, x, y, v);
+#endif
       out.H = v[0];
       out.F = beta * v[1];
       out.F_R = (s * beta) * v[2];
@@ -270,16 +360,20 @@ class TransientKernelTable {
     out.F_Z = a[3] * ib5;
     if (p[2] != 0.0 && lambda * mu < osc_cutoff) {
       double o[8];
-      detail::chebyshev_patch<far_deg_mu, far_deg_w, 8>(p + header + far_alg_coefs, x, y, o);
+      if constexpr (with_H) {
+        detail::chebyshev_patch<far_deg_mu, far_deg_w, 8>(p + header + far_alg_coefs, x, y, o);
+      } else {
+        detail::chebyshev_patch<far_deg_mu, far_deg_w, 6, 8>(p + header + far_alg_coefs, x, y, o);
+      }
       double sn, cs;
       detail::fast_sincos(lambda * s, sn, cs);
       const double e = detail::fast_exp(-lambda * mu);
       const double e1 = e * 0.5 * beta;     // e λ^{1/2}
       const double e3 = e1 * lambda;        // e λ^{3/2}
-      out.H += e * (o[0] * cs + o[4] * sn);
-      out.F += e1 * (o[1] * cs + o[5] * sn);
-      out.F_R += e3 * (o[2] * cs + o[6] * sn);
-      out.F_Z += e3 * (o[3] * cs + o[7] * sn);
+      if constexpr (with_H) out.H += e * (o[6] * cs + o[7] * sn);
+      out.F += e1 * (o[0] * cs + o[3] * sn);
+      out.F_R += e3 * (o[1] * cs + o[4] * sn);
+      out.F_Z += e3 * (o[2] * cs + o[5] * sn);
     }
     return out;
   }
@@ -297,6 +391,7 @@ class TransientKernelTable {
   int far_strips_ = 0;
   std::size_t near_patches_ = 0, far_patches_ = 0;
   double build_error_ = 0.0;
+  bool avx2_ = false;  ///< set at construction from the CPU (__builtin_cpu_supports)
 };
 
 /// The table path of transient_green(R, Z, t, g): table.evaluate(R, Z, t, g).
