@@ -35,6 +35,9 @@ BodyNonlinearSolver::BodyNonlinearSolver(const BodyNonlinearOptions& options) : 
                  "level 3: near-field resolution {} must be positive", options.near_resolution);
   SEAKEEP_VERIFY(!options.near_adaptive || (std::isfinite(options.near_adaptive_threshold) && options.near_adaptive_threshold >= 0.0),
                  "level 3: near-field adaptive threshold {} must be non-negative", options.near_adaptive_threshold);
+  SEAKEEP_VERIFY(!std::isnan(options.memory_length) && options.memory_length >= options.dt,
+                 "level 3: memory length T_mem = {} s must be at least one step dt = {} s (+inf: the whole history)",
+                 options.memory_length, options.dt);
   past_.reserve(static_cast<std::size_t>(options.steps) + 1);
 }
 
@@ -75,8 +78,12 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   Eigen::VectorXd memory_phi = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd memory_x = Eigen::VectorXd::Zero(moving ? n : 0);
   const green::TransientKernelTable* table = options_.kernel_table;
+  // The oldest past surface taken: lag (M − m) Δt ≤ T_mem (all of them when T_mem ≥ M Δt).
+  const int first = options_.memory_length >= M * dt
+                        ? 0
+                        : std::max(0, M - static_cast<int>(std::floor(options_.memory_length / dt * (1.0 + 1e-12))));
   std::size_t evaluations = 0;
-  for (const PastSurface& s : past_) evaluations += static_cast<std::size_t>(s.points.rows());
+  for (int m = first; m < M; ++m) evaluations += static_cast<std::size_t>(past_[static_cast<std::size_t>(m)].points.rows());
   evaluations *= static_cast<std::size_t>(n);
   const bool adaptive = options_.near_adaptive;
   const double resolution = options_.near_resolution;
@@ -98,13 +105,13 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
       const Vec3 p = panels_.collocation.row(i).transpose();
       const Vec3 ni = panels_.normals.row(i).transpose();
       double sum_n = 0.0, sum_p = 0.0, sum_x = 0.0;
-      for (int m = 0; m < M; ++m) {
+      for (int m = first; m < M; ++m) {
         const PastSurface& s = past_[static_cast<std::size_t>(m)];
         const double lag = (M - m) * dt;
         const double shift = speed * lag;
         const Index k_count = s.points.rows();
         const auto kernel = [&](double r, double z) {
-          return table != nullptr ? table->evaluate(r, z, lag, g) : green::transient_green(r, z, lag, g);
+          return table != nullptr ? table->evaluate_memory(r, z, lag, g) : green::transient_green(r, z, lag, g);
         };
         for (Index k = 0; k < k_count; ++k) {
           const double dx = p.x() - s.points(k, 0) + shift, dy = p.y() - s.points(k, 1);
@@ -128,9 +135,20 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
             sum_x += s.density[k] * px;
             continue;
           }
-          const double r = std::hypot(dx, dy);
-          const green::TransientGreen kern =
-              table != nullptr ? table->evaluate(r, z, lag, g) : green::transient_green(r, z, lag, g);
+          // Table: √(dx² + dy²), not std::hypot (no overflow at ship scales; hypot costs ~5 ns a
+          // call), and the table's memory evaluation (no Gf, unused here; AVX2 where the CPU has it):
+          // benchmarks/bem/bench_level3_kernel. Exact kernel: std::hypot as level 1 takes it, so
+          // that the two agree to rounding (the power series near β = 8 magnifies an ulp of r by
+          // e^{β²/4} ≈ 10⁷: tests/bem/test_body_nonlinear_solver.cpp).
+          double r;
+          green::TransientGreen kern;
+          if (table != nullptr) {
+            r = std::sqrt(dx * dx + dy * dy);
+            kern = table->evaluate_memory(r, z, lag, g);
+          } else {
+            r = std::hypot(dx, dy);
+            kern = green::transient_green(r, z, lag, g);
+          }
           const double q = s.strength[k];
           const double dr_dn = r > 0.0 ? (dx * ni.x() + dy * ni.y()) / r : 0.0;
           sum_n += q * (kern.dGft_dR * dr_dn + kern.dGft_dZ * ni.z());

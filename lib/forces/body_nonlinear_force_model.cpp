@@ -33,6 +33,7 @@ bem::BodyNonlinearOptions solver_options(const BodyNonlinearModelOptions& o) {
   s.near_adaptive = o.near_adaptive;
   s.near_resolution = o.near_resolution;
   s.near_adaptive_threshold = o.near_adaptive_threshold;
+  s.memory_length = o.memory_length;
   return s;
 }
 

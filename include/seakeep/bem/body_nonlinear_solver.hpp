@@ -13,6 +13,7 @@
 /// p*_x − q*_x + U (t − τ) (the ship frame O*x*y*z* of METHOD.md §1 advances at U).
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -53,6 +54,14 @@ struct BodyNonlinearOptions {
   double near_ratio = 2.0;
   /// Largest memory the stored past surfaces may take [bytes] (about 18 doubles a panel and step).
   std::size_t memory_budget_bytes = std::size_t{4} << 30;
+  /// Memory length T_mem [s] (an approximation, issue 6 "Cost"): the memory sums take only the past
+  /// surfaces at lags (M − m) Δt ≤ T_mem; older ones are dropped. The cost of a step is then bounded
+  /// by N_M Σ_{lag ≤ T_mem} N_m instead of growing with the run. +∞ (default): every past surface,
+  /// the direct computation; any T_mem ≥ steps·Δt gives the same numbers bit for bit. Must be ≥ Δt.
+  /// At forward speed the kernel at the shifted source falls off only like 1/lag (benchmarks/README.md,
+  /// "Level-3 memory length"); at zero speed it does not decay near the free surface: measured
+  /// errors of heave and pitch there, not a rule of thumb, decide a value.
+  double memory_length = std::numeric_limits<double>::infinity();
 };
 
 /// Wall-clock seconds spent so far, by part of the step.

@@ -9,6 +9,7 @@
 /// the hull is meshed below the incident surface η_I(x, y, t) and mapped to z = 0 by z → z − η_I
 /// (geometry::map_to_mean_surface); φ is solved on the mapped panels (memory over the past mapped
 /// surfaces), the body condition and the pressures are taken on the original panels.
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,6 +47,8 @@ struct BodyNonlinearModelOptions {
   bool near_adaptive = false;
   double near_resolution = 0.5;
   double near_adaptive_threshold = 4.0;
+  /// Memory length T_mem [s] of the memory sums (bem::BodyNonlinearOptions::memory_length; +∞: all).
+  double memory_length = std::numeric_limits<double>::infinity();
   /// true (default): the earlier steps' Rankine part of φ evaluated exactly at the body-fixed points,
   /// only the convolution part interpolated; false: all of φ interpolated (carry_to_points).
   bool exact_rankine_carry = true;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -88,6 +89,9 @@ struct SimulationSetup {
   /// being finite. Non-positive values: the default.
   /// Gauss points per side for the memory coefficients of near panel pairs (1: centroid rule).
   int near_quadrature = 1;
+  /// Levels 3–4: memory length T_mem [s] of the memory sums (bem::BodyNonlinearOptions::memory_length,
+  /// an approximation; +∞, the default: the whole history).
+  double memory_length = std::numeric_limits<double>::infinity();
   double watchdog_translation = 0.0;
   double watchdog_angle = 0.0;
 };
