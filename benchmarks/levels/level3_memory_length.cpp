@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   const forces::BodyNonlinearProfile& pr = r.level3_profile;
-  std::printf("level=%d panels=%lld steps=%d t_mem=%g wall_s=%.3f heave_a1=%.8g pitch_a1_deg=%.8g heave_ph=%.6g "
+  std::printf("level=%d panels=%lld steps=%d t_mem=%g wall_s=%.3f heave_a1=%.17g pitch_a1_deg=%.17g heave_ph=%.6g "
               "pitch_ph=%.6g peak_mib=%.1f meshing_s=%.3g coefficients_s=%.3g solve_s=%.3g carry_s=%.3g "
               "forces_s=%.3g kernel_evaluations=%zu\n",
               level, static_cast<long long>(r.info.wetted_panels), r.info.steps, t_mem, wall,
