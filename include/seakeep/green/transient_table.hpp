@@ -178,6 +178,8 @@ typedef double packed4 __attribute__((vector_size(32)));
 /// TransientKernelTable checks it at run time). Each lane is the same sequence of IEEE multiplies
 /// and adds as in the two-register form (target avx2 does not enable FMA contraction), so the
 /// values are bit-identical; it takes half the instructions (measured 2.0× on the patch alone).
+/// (Built with -mfma or -march=native, the compiler may contract either form into FMAs differently:
+/// then the two agree to rounding only, and tests/bem/test_memory_length.cpp's bitwise check says so.)
 template <int NX, int NY>
 __attribute__((target("avx2"))) inline void chebyshev_patch4_avx2(const double* c, double x, double y,
                                                                  double* out) noexcept {
