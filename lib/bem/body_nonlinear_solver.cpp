@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/geometry/clip.hpp>
 #include <seakeep/green/rankine.hpp>
 #include <seakeep/green/transient.hpp>
@@ -222,11 +223,15 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
     past.points.row(n + s) = line_point[static_cast<std::size_t>(s)].transpose();
     past.strength[n + s] = line_strength[static_cast<std::size_t>(s)];
   }
-  bytes_ += (static_cast<std::size_t>(n + lines) * 4 + static_cast<std::size_t>(n) * 14) * sizeof(double);
-  SEAKEEP_VERIFY(bytes_ <= options_.memory_budget_bytes,
-                 "level 3: the past surfaces take {:.1f} MiB, over the budget of {:.1f} MiB at step {}",
-                 static_cast<double>(bytes_) / 1048576.0, static_cast<double>(options_.memory_budget_bytes) / 1048576.0,
-                 M);
+  // Per point (panels and waterline segments) its 3 coordinates and strength; per panel its density,
+  // 4 corners (12), near-pair distance and radius (15).
+  bytes_ += (static_cast<std::size_t>(n + lines) * 4 + static_cast<std::size_t>(n) * 15) * sizeof(double);
+  if (bytes_ > options_.memory_budget_bytes) {
+    // A memory-budget refusal (exit status 9, docs/robustness.md), as the estimate before the run gives.
+    throw ResourceError(fmt::format("level 3: the past surfaces take {:.1f} MiB, over the budget of {:.1f} MiB at step {}",
+                                    static_cast<double>(bytes_) / 1048576.0,
+                                    static_cast<double>(options_.memory_budget_bytes) / 1048576.0, M));
+  }
   past_.push_back(std::move(past));
   timings_.solve += seconds_since(start);
   return out;

@@ -9,6 +9,7 @@
 
 #include <seakeep/bem/body_nonlinear_solver.hpp>
 #include <seakeep/bem/transient_solver.hpp>
+#include <seakeep/core/watchdog.hpp>
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/panelise.hpp>
 
@@ -182,4 +183,34 @@ TEST_CASE("Level 3 takes near pairs by level 1's default rule", "[bem][level3]")
   INFO("adaptive near pairs against the centroid rule: " << relative(mb, ma));
   CHECK(relative(mb, ma) > 1e-3);
   CHECK(b.kernel_evaluations() > a.kernel_evaluations());
+}
+
+TEST_CASE("Level 3 refuses a past-surface history over its budget as a resource limit, counted per array",
+          "[bem][level3]") {
+  // 48 panels at zero speed: per step 48 × (4 + 15) doubles = 7296 bytes (the points and strengths,
+  // then each panel's density, corners, near-pair distance and radius: PastSurface).
+  const geometry::WigleyHull hull;
+  const geometry::PanelMesh mesh = geometry::panelise_wetted(hull, {8, 3});
+  REQUIRE(mesh.panel_count() == 48);
+  bem::BodyNonlinearOptions o;
+  o.dt = 0.4;
+  o.steps = 10;
+  o.memory_budget_bytes = 3 * 7296;  // three surfaces fit, the fourth does not
+  bem::BodyNonlinearSolver solver(o);
+  const Eigen::VectorXd v = Eigen::VectorXd::Constant(48, 0.1);
+  for (int m = 0; m < 3; ++m) {
+    solver.set_surface(mesh);
+    CHECK_NOTHROW(solver.step(v));
+  }
+  solver.set_surface(mesh);
+  CHECK_THROWS_AS(solver.step(v), ResourceError);  // exit status 9, as the estimate before the run
+  // One byte less and the third surface is already over: the count is exact, 15 doubles a panel.
+  o.memory_budget_bytes = 3 * 7296 - 1;
+  bem::BodyNonlinearSolver tight(o);
+  for (int m = 0; m < 2; ++m) {
+    tight.set_surface(mesh);
+    CHECK_NOTHROW(tight.step(v));
+  }
+  tight.set_surface(mesh);
+  CHECK_THROWS_WITH(tight.step(v), Catch::Contains("over the budget of") && Catch::Contains("at step 2"));
 }
