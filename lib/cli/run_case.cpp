@@ -325,6 +325,8 @@ int run_case(const RunArgs& args, std::ostream& log) {
   double k = 0.0;
   setup.wave = make_wave(c, p.length, &omega, &k);
   setup.level = static_cast<forces::Level>(c.level);
+  if (c.memory_length) setup.memory_length = *c.memory_length;
+  setup.dry_points = c.dry_points == "continued" ? forces::DryPointRule::continued : forces::DryPointRule::zero;
   setup.dt = c.dt;
   setup.duration = c.duration;
   setup.free_dofs = c.free;

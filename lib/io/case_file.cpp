@@ -28,6 +28,7 @@ const std::vector<CaseKey>& case_keys() {
       {"", "dofs", "table", "", "", "", "", "[dofs]: free degrees of freedom"},
       {"", "output", "table", "", "", "", "", "[output]: the relative-motion probe and the analysis window"},
       {"", "environment", "table", "", "", "", "", "[environment]: water density and gravity"},
+      {"", "nonlinear", "table", "", "", "", "", "[nonlinear]: options of levels 3 and 4 (optional; levels 1–2 ignore it)"},
 
       {"hull", "name", "string", "", "\"wigley\"", "",
        "wigley, wigley-parabolic, s175, hemisphere:radius=R, cylinder:radius=R,draft=T (checked by the run; mesh "
@@ -88,6 +89,11 @@ const std::vector<CaseKey>& case_keys() {
 
       {"environment", "rho", "number", "kg/m³", "1025.0", "", "> 0", "water density ρ"},
       {"environment", "g", "number", "m/s²", "9.81", "", "> 0", "gravitational acceleration g"},
+
+      {"nonlinear", "memory_length", "number", "s", "", "the whole history", "≥ time.dt",
+       "memory length T_mem: past wetted surfaces older than this are left out of the memory sums (an approximation; its measured errors are in benchmarks/README.md: within 0.05 % at Fn 0 for T_mem 20 s, over 0.5 % at Fn 0.2 for any saving)"},
+      {"nonlinear", "dry_points", "string", "", "\"zero\"", "", "zero, continued",
+       "φ at a body point dry at an earlier step in ∂φ/∂t: zero (the paper's φ = 0, METHOD.md §5) or continued (that step's φ carried there; docs/validation.md, fig06 at levels 3–4)"},
   };
   return keys;
 }
@@ -327,6 +333,14 @@ Case interpret(toml::table& root, const std::string& source, const std::vector<s
   if (auto v = r.number("output", "transient")) c.transient = *v;
   if (auto v = r.number("environment", "rho", true)) c.rho = *v;
   if (auto v = r.number("environment", "g", true)) c.g = *v;
+  c.memory_length = r.number("nonlinear", "memory_length");
+  if (c.memory_length && !(*c.memory_length >= c.dt)) {
+    r.fail(r.node("nonlinear", "memory_length"),
+           fmt::format("nonlinear.memory_length = {} s is shorter than one step (time.dt = {} s); give at least dt, or leave it "
+                       "out for the whole history",
+                       *c.memory_length, c.dt));
+  }
+  if (auto v = r.string("nonlinear", "dry_points", {"zero", "continued"})) c.dry_points = *v;
   return c;
 }
 

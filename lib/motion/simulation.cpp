@@ -201,6 +201,7 @@ Prepared prepare(const SimulationSetup& s) {
     o3.common = o;
     o3.body_exact = s.level == forces::Level::body_exact;
     o3.memory_length = s.memory_length;
+    o3.dry_points = s.dry_points;
     auto model = std::make_unique<forces::BodyNonlinearForceModel>(o3);
     p.level3 = model.get();
     fine_panels = model->fine_panels();

@@ -81,6 +81,23 @@ TEST_CASE("Case-file errors name the file, the line and the key", "[io]") {
   CHECK_THAT(error_of(bad_dof), Catch::Contains("'pich' is not a degree of freedom"));
 }
 
+TEST_CASE("[nonlinear]: the memory length and the dry-point rule of levels 3-4, checked", "[io]") {
+  const io::Case plain = io::parse_case(wigley_case, "case.toml");
+  CHECK_FALSE(plain.memory_length.has_value());  // the whole history
+  CHECK(plain.dry_points == "zero");             // the paper's rule
+  const io::Case c = io::parse_case(std::string(wigley_case) + "[nonlinear]\nmemory_length = 20.0\ndry_points = \"continued\"\n",
+                                    "case.toml");
+  CHECK(*c.memory_length == 20.0);
+  CHECK(c.dry_points == "continued");
+  CHECK(*io::parse_case(wigley_case, "case.toml", {"nonlinear.memory_length=0.05"}).memory_length == 0.05);  // one step
+  CHECK_THAT(error_of(wigley_case, {"nonlinear.memory_length=0.04"}),
+             Catch::Contains("nonlinear.memory_length = 0.04 s is shorter than one step (time.dt = 0.05 s)"));
+  CHECK_THAT(error_of(wigley_case, {"nonlinear.dry_points=\"wet\""}),
+             Catch::Contains("nonlinear.dry_points = 'wet' is not valid; valid values: continued, zero"));
+  CHECK_THAT(error_of(std::string(wigley_case) + "[nonlinear]\nmemory_lenght = 20.0\n"),
+             Catch::Contains("case.toml:17: unknown key 'nonlinear.memory_lenght'") && Catch::Contains("memory_length"));
+}
+
 #include <filesystem>
 
 TEST_CASE("Every case file in examples/cases reads", "[io]") {

@@ -65,6 +65,9 @@ struct Case {
   // [environment]
   double rho = 1025.0;
   double g = 9.81;
+  // [nonlinear] (levels 3–4)
+  std::optional<double> memory_length;  ///< T_mem [s] of the memory sums (absent: the whole history)
+  std::string dry_points = "zero";      ///< "zero" (the paper's φ = 0) or "continued"
 };
 
 /// One key that the case-file parser accepts, with what docs/case-file.md says about it (that page

@@ -83,15 +83,18 @@ struct SimulationSetup {
   bool stop_on_emergence = false;
   /// Optional: one-line notices of the run (e.g. the first bow emergence at level 1).
   std::function<void(std::string_view)> notice;
-  /// Watchdog bounds: the run stops with a seakeep::DivergenceError (time, step, DOF, cause) when a
-  /// translation of G exceeds `watchdog_translation` [m] (default: the hull length) or an angle
-  /// exceeds `watchdog_angle` [rad] (default 1 rad ≈ 57°), or when the state or the forces stop
-  /// being finite. Non-positive values: the default.
   /// Gauss points per side for the memory coefficients of near panel pairs (1: centroid rule).
   int near_quadrature = 1;
   /// Levels 3–4: memory length T_mem [s] of the memory sums (bem::BodyNonlinearOptions::memory_length,
   /// an approximation; +∞, the default: the whole history).
   double memory_length = std::numeric_limits<double>::infinity();
+  /// Levels 3–4: φ at body points dry at an earlier step (forces::BodyNonlinearModelOptions::dry_points;
+  /// default the paper's φ = 0).
+  forces::DryPointRule dry_points = forces::DryPointRule::zero;
+  /// Watchdog bounds: the run stops with a seakeep::DivergenceError (time, step, DOF, cause) when a
+  /// translation of G exceeds `watchdog_translation` [m] (default: the hull length) or an angle
+  /// exceeds `watchdog_angle` [rad] (default 1 rad ≈ 57°), or when the state or the forces stop
+  /// being finite. Non-positive values: the default.
   double watchdog_translation = 0.0;
   double watchdog_angle = 0.0;
 };

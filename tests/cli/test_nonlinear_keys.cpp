@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: Apache-2.0
+// The [nonlinear] keys of a case (docs/case-file.md) reach the level-3 model through `seakeep run`:
+// a memory length as long as the record gives the direct run byte for byte and one of a single step
+// another; the dry-point rule `continued` another than the paper's φ = 0 where body points were dry
+// (a steep wave, kA 0.12, on 8 × 3 panels per side, 16 steps of 0.5 s).
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <sys/wait.h>
+
+#include "cli_files.hpp"
+
+namespace fs = std::filesystem;
+using seakeep::cli_test::read_text;
+
+namespace {
+
+const std::string source_dir = fs::path(SEAKEEP_DATA_DIR).parent_path().string();
+
+/// The time series of a tiny level-3 run of the fig06 case with `extra` --set options.
+std::string level3_series(const std::string& name, const std::string& extra) {
+  const fs::path dir = seakeep::cli_test::scratch("nonlinear_keys", name);
+  const std::string command = "OMP_NUM_THREADS=1 \"" + std::string(SEAKEEP_CLI_EXE) + "\" run \"" + source_dir +
+                              "/examples/cases/fig06_wigley_fn020_wl12_ka008.toml\" --quiet --set level=3 "
+                              "--set hull.panels_length=8 --set hull.panels_girth=3 --set hull.fk_subdivision=1 "
+                              "--set time.duration=8 --set time.ramp=1 --set time.dt=0.5 --set output.transient=1 " +
+                              extra + " --out \"" + (dir / "run").string() + "\" 2> \"" + (dir / "stderr.txt").string() + "\"";
+  const int status = std::system(command.c_str());
+  INFO(seakeep::cli_test::slurp(dir / "stderr.txt"));
+  REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  return read_text(dir / "run" / "timeseries.csv");
+}
+
+}  // namespace
+
+TEST_CASE("case file [nonlinear]: memory length and dry-point rule reach the level-3 run", "[cli][level3]") {
+  const std::string direct = level3_series("direct", "");
+  CHECK(level3_series("whole", "--set nonlinear.memory_length=8") == direct);
+  CHECK(level3_series("one_step", "--set nonlinear.memory_length=0.5") != direct);
+  const std::string steep = level3_series("steep", "--set wave.steepness=0.12");
+  CHECK(level3_series("steep_zero", "--set wave.steepness=0.12 --set 'nonlinear.dry_points=\"zero\"'") == steep);
+  CHECK(level3_series("steep_continued", "--set wave.steepness=0.12 --set 'nonlinear.dry_points=\"continued\"'") != steep);
+}
