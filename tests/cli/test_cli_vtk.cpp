@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli_files.hpp"
@@ -84,6 +85,26 @@ std::vector<double> data_array(const std::string& xml, const std::string& name) 
   return values;
 }
 
+/// A hull_NNNNNN.vtp file read back: its counts consistent (3 coordinates a point, one offset a
+/// panel, connectivity within the points) and every per-panel field one finite value a panel.
+/// Returns {points, panels}.
+std::pair<int, int> check_hull_file(const std::string& hull) {
+  const int points = std::stoi(attributes(hull, "NumberOfPoints").at(0));
+  const int polys = std::stoi(attributes(hull, "NumberOfPolys").at(0));
+  CHECK(data_array(hull, "").size() == static_cast<std::size_t>(3 * points));
+  const auto offsets = data_array(hull, "offsets");
+  REQUIRE(offsets.size() == static_cast<std::size_t>(polys));
+  CHECK(data_array(hull, "connectivity").size() == static_cast<std::size_t>(offsets.back()));
+  for (double index : data_array(hull, "connectivity")) CHECK((index >= 0 && index < points));
+  for (const char* field : {"pressure", "phi", "dphi_dt", "p_disturbance", "p_incident", "p_hydrostatic", "wet"}) {
+    INFO(field);
+    const auto values = data_array(hull, field);
+    CHECK(values.size() == static_cast<std::size_t>(polys));
+    for (double v : values) CHECK(std::isfinite(v));
+  }
+  return {points, polys};
+}
+
 /// Names in the first column of the tables of one section ("## <title>") of docs/outputs.md.
 std::vector<std::string> documented(const std::string& section) {
   const std::string text = read_text(fs::path(SEAKEEP_DATA_DIR) / ".." / "docs" / "outputs.md");
@@ -126,20 +147,8 @@ TEST_CASE("run --vtk-every writes a ParaView collection whose files exist and pa
 
   // A hull file: counts consistent, every field one value per panel, wet in {0, 1}.
   const std::string hull = read_text(out / files[6]);
-  const int points = std::stoi(attributes(hull, "NumberOfPoints").at(0));
-  const int polys = std::stoi(attributes(hull, "NumberOfPolys").at(0));
+  const auto [points, polys] = check_hull_file(hull);
   CHECK(polys > 40);
-  CHECK(data_array(hull, "").size() == static_cast<std::size_t>(3 * points));
-  const auto offsets = data_array(hull, "offsets");
-  REQUIRE(offsets.size() == static_cast<std::size_t>(polys));
-  CHECK(data_array(hull, "connectivity").size() == static_cast<std::size_t>(offsets.back()));
-  for (double index : data_array(hull, "connectivity")) CHECK((index >= 0 && index < points));
-  for (const char* field : {"pressure", "phi", "dphi_dt", "p_disturbance", "p_incident", "p_hydrostatic", "wet"}) {
-    INFO(field);
-    const auto values = data_array(hull, field);
-    CHECK(values.size() == static_cast<std::size_t>(polys));
-    for (double v : values) CHECK(std::isfinite(v));
-  }
   int wet = 0;
   for (double v : data_array(hull, "wet")) {
     CHECK((v == 0.0 || v == 1.0));
@@ -201,25 +210,14 @@ TEST_CASE("run --vtk-every at levels 3 and 4 writes every written step's own wet
       REQUIRE(parts[k] == "0");
       REQUIRE(parts[k + 1] == "1");
       const std::string hull = read_text(out / files[k]);
-      const int points = std::stoi(attributes(hull, "NumberOfPoints").at(0));
-      const int polys = std::stoi(attributes(hull, "NumberOfPolys").at(0));
+      // The panel count is the force model's at that step: φ comes from the model, one value per
+      // panel (check_hull_file), within the bounds of the run's meshes.
+      const auto [points, polys] = check_hull_file(hull);
       counts.insert(polys);
-      // The panel count is the force model's at that step: φ comes from the model, one value per panel.
-      CHECK(data_array(hull, "phi").size() == static_cast<std::size_t>(polys));
       CHECK(polys >= fewest);
       CHECK(polys <= most);
       const auto xyz = data_array(hull, "");
       REQUIRE(xyz.size() == static_cast<std::size_t>(3 * points));
-      const auto offsets = data_array(hull, "offsets");
-      REQUIRE(offsets.size() == static_cast<std::size_t>(polys));
-      CHECK(data_array(hull, "connectivity").size() == static_cast<std::size_t>(offsets.back()));
-      for (double index : data_array(hull, "connectivity")) CHECK((index >= 0 && index < points));
-      for (const char* field : {"pressure", "phi", "dphi_dt", "p_disturbance", "p_incident", "p_hydrostatic", "wet"}) {
-        INFO(field);
-        const auto values = data_array(hull, field);
-        CHECK(values.size() == static_cast<std::size_t>(polys));
-        for (double v : values) CHECK(std::isfinite(v));
-      }
       for (double v : data_array(hull, "wet")) CHECK(v == 1.0);  // a re-panelised mesh is the wetted surface
       // The wetted panels lie below z = 0 (level 3) or below the incident surface η_I (level 4, the
       // original, unmapped panels), η_I read from the step's own wave patch (bilinear on its 5 m grid:
