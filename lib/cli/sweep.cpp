@@ -45,6 +45,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// Launched by an MPI launcher (mpirun / mpiexec of OpenMPI, MPICH, or a PMI-based scheduler)? The
+/// world size it announces, 0 without one.
+int launcher_world_size() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
+    if (const char* v = std::getenv(name); v != nullptr && *v != '\0') return std::atoi(v);
+  }
+  return 0;
+}
+
 // ---------------------------------------------------------------------------------------------
 // TOML values: as a literal for --set, as a label in a case id, as text in sweep.csv.
 
@@ -882,16 +891,12 @@ namespace {
 /// there are several ranks (the launcher's local size: OpenMPI, MPICH), else --jobs.
 int workers_on_this_machine(const SweepArgs& args) {
   if (args.in_process) return 1;
-  for (const char* world : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
-    const char* v = std::getenv(world);
-    if (v == nullptr || *v == '\0') continue;
-    if (std::atoi(v) <= 1) break;  // one rank runs the sweep as without mpirun: --jobs at a time
-    for (const char* local : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "PMI_LOCAL_SIZE"}) {
-      if (const char* n = std::getenv(local); n != nullptr && std::atoi(n) > 0) return std::atoi(n);
-    }
-    return 1;  // a launcher that does not say how many ranks share this machine
+  // One rank runs the sweep as without mpirun: --jobs at a time.
+  if (launcher_world_size() <= 1) return std::max(1, args.jobs);
+  for (const char* local : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "PMI_LOCAL_SIZE"}) {
+    if (const char* n = std::getenv(local); n != nullptr && std::atoi(n) > 0) return std::atoi(n);
   }
-  return std::max(1, args.jobs);
+  return 1;  // a launcher that does not say how many ranks share this machine
 }
 
 }  // namespace
@@ -1167,18 +1172,6 @@ int merge_and_report(const Plan& plan, double seconds, std::ostream& log) {
 }
 
 }  // namespace sweep_detail
-
-namespace {
-
-/// Launched by an MPI launcher (mpirun / mpiexec of OpenMPI, MPICH, or a PMI-based scheduler)?
-int launcher_world_size() {
-  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"}) {
-    if (const char* v = std::getenv(name); v != nullptr && *v != '\0') return std::atoi(v);
-  }
-  return 0;
-}
-
-}  // namespace
 
 int run_sweep(const SweepArgs& args, std::ostream& log) {
   using namespace sweep_detail;

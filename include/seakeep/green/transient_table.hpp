@@ -118,6 +118,16 @@ inline void fast_sincos(double x, double& sin_x, double& cos_x) noexcept {
 typedef double packed2 __attribute__((vector_size(16)));
 #endif
 
+/// T_0(x) … T_N(x) by the three-term recurrence T_{i} = 2x T_{i−1} − T_{i−2} (N ≥ 1), shared by the
+/// patch sums below (so their lanes see the same T values, bit for bit).
+template <int N>
+inline void chebyshev_values(double x, double* t) noexcept {
+  t[0] = 1.0;
+  t[1] = x;
+  const double x2 = 2.0 * x;
+  for (int i = 2; i <= N; ++i) t[i] = x2 * t[i - 1] - t[i - 2];
+}
+
 /// Σ_i Σ_j c[i][j][l] T_i(x) T_j(y) for l < L, L a multiple of 2 (Chebyshev tensor patch, lanes
 /// innermost). The products T_i T_j are formed first and the lanes summed as packed vectors into
 /// two interleaved accumulators, so the multiply–adds are independent and vectorised (a scalar or
@@ -129,13 +139,8 @@ template <int NX, int NY, int L, int stride = L>
 inline void chebyshev_patch(const double* c, double x, double y, double* out) noexcept {
   static_assert(L % 2 == 0 && stride >= L && NX >= 1 && NY >= 1, "lanes come in pairs");
   double tx[NX + 1], ty[NY + 1];
-  tx[0] = 1.0;
-  tx[1] = x;
-  const double x2 = 2.0 * x, y2 = 2.0 * y;
-  for (int i = 2; i <= NX; ++i) tx[i] = x2 * tx[i - 1] - tx[i - 2];
-  ty[0] = 1.0;
-  ty[1] = y;
-  for (int j = 2; j <= NY; ++j) ty[j] = y2 * ty[j - 1] - ty[j - 2];
+  chebyshev_values<NX>(x, tx);
+  chebyshev_values<NY>(y, ty);
 #if defined(__GNUC__)
   constexpr int V = L / 2;
   packed2 acc0[V], acc1[V];
@@ -184,13 +189,8 @@ template <int NX, int NY>
 __attribute__((target("avx2"))) inline void chebyshev_patch4_avx2(const double* c, double x, double y,
                                                                  double* out) noexcept {
   double tx[NX + 1], ty[NY + 1];
-  tx[0] = 1.0;
-  tx[1] = x;
-  const double x2 = 2.0 * x, y2 = 2.0 * y;
-  for (int i = 2; i <= NX; ++i) tx[i] = x2 * tx[i - 1] - tx[i - 2];
-  ty[0] = 1.0;
-  ty[1] = y;
-  for (int j = 2; j <= NY; ++j) ty[j] = y2 * ty[j - 1] - ty[j - 2];
+  chebyshev_values<NX>(x, tx);
+  chebyshev_values<NY>(y, ty);
   packed4 acc0 = {0.0, 0.0, 0.0, 0.0}, acc1 = {0.0, 0.0, 0.0, 0.0};
 #pragma GCC unroll 16
   for (int i = 0; i <= NX; ++i) {
@@ -243,21 +243,7 @@ class TransientKernelTable {
 
   /// Gf, Gf_t, ∂Gf_t/∂R, ∂Gf_t/∂Z at (R, Z, t) like transient_green(R, Z, t, g), from the table.
   TransientGreen evaluate(double R, double Z, double t, double g = seakeep::default_gravity) const noexcept {
-    // √(R²+Z²) rather than std::hypot (no overflow below 1e150 m; hypot costs ~5 ns here).
-    const double r0 = std::sqrt(R * R + Z * Z);
-    TransientGreen out;
-    if (!(t > 0.0)) return out;
-    const double inv_r0 = 1.0 / r0;
-    const double mu = r0 > 0.0 ? std::fmin(1.0, std::fmax(0.0, -Z * inv_r0)) : 0.0;
-    const double s = r0 > 0.0 ? std::fmin(1.0, std::fabs(R) * inv_r0) : 1.0;
-    const double sg = std::sqrt(g * inv_r0);
-    const TransientKernel k = kernel_impl(mu, s, t * sg);
-    const double scale_t = 2.0 * sg * inv_r0;
-    out.Gf = 2.0 * inv_r0 * k.H;
-    out.Gf_t = scale_t * k.F;
-    out.dGft_dR = scale_t * inv_r0 * k.F_R;
-    out.dGft_dZ = scale_t * inv_r0 * k.F_Z;
-    return out;
+    return evaluate_impl<true, false>(R, Z, t, g);
   }
 
   /// Gf_t, ∂Gf_t/∂R, ∂Gf_t/∂Z as evaluate() gives them, bit for bit, without Gf (left 0): what the
@@ -267,7 +253,7 @@ class TransientKernelTable {
 #if defined(SEAKEEP_TABLE_AVX2)
     if (avx2_) return evaluate_memory_avx2(R, Z, t, g);
 #endif
-    return evaluate_memory_impl<false>(R, Z, t, g);
+    return evaluate_impl<false, false>(R, Z, t, g);
   }
 
   /// Whether evaluate_memory uses the AVX2 form of the near patches on this CPU.
@@ -290,8 +276,10 @@ class TransientKernelTable {
   /// Patch header: μ centre, 2/μ-width, oscillatory flag (far only), padding.
   static constexpr int header = 4;
 
-  template <bool wide>
-  TransientGreen evaluate_memory_impl(double R, double Z, double t, double g) const noexcept {
+  /// evaluate() (with_H) and evaluate_memory() (without Gf; wide: the AVX2 near patch).
+  template <bool with_H, bool wide>
+  TransientGreen evaluate_impl(double R, double Z, double t, double g) const noexcept {
+    // √(R²+Z²) rather than std::hypot (no overflow below 1e150 m; hypot costs ~5 ns here).
     const double r0 = std::sqrt(R * R + Z * Z);
     TransientGreen out;
     if (!(t > 0.0)) return out;
@@ -299,8 +287,9 @@ class TransientKernelTable {
     const double mu = r0 > 0.0 ? std::fmin(1.0, std::fmax(0.0, -Z * inv_r0)) : 0.0;
     const double s = r0 > 0.0 ? std::fmin(1.0, std::fabs(R) * inv_r0) : 1.0;
     const double sg = std::sqrt(g * inv_r0);
-    const TransientKernel k = kernel_impl<false, wide>(mu, s, t * sg);
+    const TransientKernel k = kernel_impl<with_H, wide>(mu, s, t * sg);
     const double scale_t = 2.0 * sg * inv_r0;
+    if constexpr (with_H) out.Gf = 2.0 * inv_r0 * k.H;
     out.Gf_t = scale_t * k.F;
     out.dGft_dR = scale_t * inv_r0 * k.F_R;
     out.dGft_dZ = scale_t * inv_r0 * k.F_Z;
@@ -310,7 +299,7 @@ class TransientKernelTable {
 #if defined(SEAKEEP_TABLE_AVX2)
   __attribute__((target("avx2"), noinline)) TransientGreen evaluate_memory_avx2(double R, double Z, double t,
                                                                               double g) const noexcept {
-    return evaluate_memory_impl<true>(R, Z, t, g);
+    return evaluate_impl<false, true>(R, Z, t, g);
   }
 #endif
 
