@@ -21,14 +21,15 @@ include(SeakeepWarnings)
 include(SeakeepLayer)
 
 # libFuzzer targets for the file parsers (tests/fuzz, docs/robustness.md), in their own build
-# directory: every library is built with coverage instrumentation, ASan and UBSan (clang only).
+# directory: every library is built with coverage instrumentation, ASan and UBSan (clang only; the
+# build type's flags give the debug information, -g1 in scripts/ci_fuzz.sh and scripts/ci_sanitize.sh).
 option(SEAKEEP_FUZZ "Build the libFuzzer parser targets in tests/fuzz (clang only)" OFF)
 if(SEAKEEP_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SEAKEEP_FUZZ=ON needs clang's libFuzzer: configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

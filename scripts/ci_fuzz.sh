@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Builds the libFuzzer parser targets (tests/fuzz, SEAKEEP_FUZZ=ON, clang, ASan + UBSan) in
-# build-fuzz/ and fuzzes each for SEAKEEP_FUZZ_SECONDS (default 60) from a seed corpus of the real
+# build-fuzz/ (or $SEAKEEP_FUZZ_BUILD) and fuzzes each for SEAKEEP_FUZZ_SECONDS (default 60) from a seed corpus of the real
 # files (data/, examples/cases/, tests/data/, tests/fuzz/seeds/) and the inputs of past findings
 # (tests/fuzz/regressions/<target>/, run first as part of the corpus). Targets run SEAKEEP_FUZZ_JOBS at a
 # time (default 2, the CI machine's cores). Any crash, hang (> SEAKEEP_FUZZ_TIMEOUT = 10 s per input), leak, sanitizer
@@ -19,14 +19,24 @@ seconds=${SEAKEEP_FUZZ_SECONDS:-60}
 jobs=${SEAKEEP_FUZZ_JOBS:-2}
 # Seconds one input may take before it counts as a hang; raise it only on a loaded machine.
 timeout=${SEAKEEP_FUZZ_TIMEOUT:-10}
-build=build-fuzz
+# SEAKEEP_FUZZ_BUILD: an existing build directory configured with SEAKEEP_FUZZ=ON (CI passes the
+# sanitizer step's build-asan/, whose libraries carry the same instrumentation) is used as it is;
+# otherwise build-fuzz/ is configured here with only the parser layers.
+build=${SEAKEEP_FUZZ_BUILD:-build-fuzz}
 targets=("$@")
 ((${#targets[@]})) || targets=(fuzz_gdf fuzz_stl fuzz_nemoh fuzz_offsets fuzz_case fuzz_green_eval)
 
 start=$SECONDS
-cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DSEAKEEP_FUZZ=ON \
-  -DSEAKEEP_BUILD_TESTS=OFF -DSEAKEEP_BUILD_EXAMPLES=OFF -DSEAKEEP_BUILD_CLI=OFF -DSEAKEEP_INSTALL=OFF >/dev/null
+if [[ -n ${SEAKEEP_FUZZ_BUILD:-} ]]; then
+  if ! grep -q '^SEAKEEP_FUZZ:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null; then
+    echo "ci_fuzz: SEAKEEP_FUZZ_BUILD=$build is not a build directory configured with -DSEAKEEP_FUZZ=ON" >&2
+    exit 2
+  fi
+else
+  cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DSEAKEEP_FUZZ=ON \
+    -DSEAKEEP_BUILD_TESTS=OFF -DSEAKEEP_BUILD_EXAMPLES=OFF -DSEAKEEP_BUILD_CLI=OFF -DSEAKEEP_INSTALL=OFF >/dev/null
+fi
 cmake --build "$build" --target "${targets[@]}" -j 2
 echo "ci_fuzz: build $((SECONDS - start)) s" >&2
 

@@ -1,47 +1,51 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer: the CMakePresets.json
-# `sanitize` configuration (RelWithDebInfo at -O1 -g1, -fsanitize=address,undefined, g++) built in its own
-# directory, build-asan/. Any sanitizer report fails its test: UBSan halts on the first error
+# `sanitize` configuration (clang++, RelWithDebInfo at -O1 -g1, -fsanitize=address,undefined) built in
+# its own directory, build-asan/. Any sanitizer report fails its test: UBSan halts on the first error
 # (it only warns by default), ASan aborts, LeakSanitizer checks every process at exit.
 #
-# In CI (the default) it builds and runs the layers every parser and kernel lives in: core, geometry,
-# waves, green, io, post and architecture. Left out of CI: validation, cli, bem, forces, motion, the
-# examples and the packaging tests. Under ASan + UBSan the time-domain tests run about 20 times slower
-# than in release (measured, docs/robustness.md), and building the solver layers and the command line
-# instrumented took over 20 minutes on the 2-core CI machine (measured 2026-12-13, with the cli and
-# validation labels in), which put CI past its 30 minutes. SEAKEEP_SANITIZE_ALL=1 builds and runs
-# everything (a longer, off-CI check; the cli label alone ran clean, docs/robustness.md).
-# Extra arguments go to ctest.
+# In CI (the default) every layer and the command line are built instrumented and every Catch2 test
+# case runs except those tagged [heavy] (SEAKEEP_TEST_SPEC="~[heavy]": the 48 cases of bem, forces,
+# motion, cli and validation that take over 1.5 s each in release, 10-20 times that instrumented; the
+# lighter cases run the same code paths on smaller meshes and shorter records). Left out of CI: the
+# [heavy] cases, the example smoke tests, the packaging tests (a fresh CMake build of the project)
+# and the Python script tests. The same build directory also holds the libFuzzer targets
+# (SEAKEEP_FUZZ=ON adds coverage instrumentation), so that scripts/ci_fuzz.sh can reuse its libraries
+# (SEAKEEP_FUZZ_BUILD=build-asan) instead of compiling them a second time.
+# SEAKEEP_SANITIZE_ALL=1 registers every test case and builds the examples too (a longer, off-CI check;
+# docs/robustness.md has its measured cost). Extra arguments go to ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(build-essential cmake libeigen3-dev libboost-math-dev libfmt-dev catch2 libcli11-dev
-          libtomlplusplus-dev libbenchmark-dev)
+packages=(build-essential cmake clang libclang-rt-14-dev libomp-14-dev libeigen3-dev libboost-math-dev
+          libfmt-dev catch2 libcli11-dev libtomlplusplus-dev libbenchmark-dev)
 source scripts/install_missing.sh
 install_missing ci_sanitize "${packages[@]}"
 
 build=build-asan
 start=$SECONDS
-cmake --preset sanitize -B "$build" >/dev/null
-labels=(core geometry waves green io post architecture)
+# A build directory configured with another compiler (g++ before 2026-12-14) cannot switch: start afresh.
+if [[ -f $build/CMakeCache.txt ]] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++' "$build/CMakeCache.txt"; then
+  rm -rf "$build"
+fi
 if [[ ${SEAKEEP_SANITIZE_ALL:-0} == 1 ]]; then
-  cmake --build "$build" -j 2
+  options=(-DSEAKEEP_TEST_SPEC= -DSEAKEEP_BUILD_EXAMPLES=ON)
   selection=()
 else
-  targets=()
-  for l in "${labels[@]}"; do
-    if [[ -d tests/$l && $l != architecture ]]; then targets+=("test_$l"); fi
-  done
-  cmake --build "$build" -j 2 --target "${targets[@]}"
-  selection=(-L "^($(IFS='|'; echo "${labels[*]}"))\$")
+  options=("-DSEAKEEP_TEST_SPEC=~[heavy]~[.]" -DSEAKEEP_BUILD_EXAMPLES=OFF)
+  selection=(-LE '^(package|scripts)$')
 fi
+cmake --preset sanitize -B "$build" -DSEAKEEP_FUZZ=ON "${options[@]}" >/dev/null
+cmake --build "$build" -j 2
 echo "ci_sanitize: build $((SECONDS - start)) s" >&2
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 # The packaging tests (SEAKEEP_SANITIZE_ALL=1) build examples/consumer with a fresh CMake;
-# CXXFLAGS makes that build use the same sanitizers, so it links against the instrumented libraries.
+# CXX and CXXFLAGS make that build use the same compiler and sanitizers, so it links against the
+# instrumented libraries.
+export CXX=clang++
 export CXXFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer"
 suite=$SECONDS
 ctest --test-dir "$build" -j 2 --output-on-failure --timeout 1800 "${selection[@]}" "$@"

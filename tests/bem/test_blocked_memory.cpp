@@ -86,7 +86,7 @@ geometry::PanelMesh wigley() { return geometry::panelise_wetted(geometry::Wigley
 
 }  // namespace
 
-TEST_CASE("Blocked memory sum: the transient solver at zero speed equals the plain sum", "[bem][blocked]") {
+TEST_CASE("Blocked memory sum: the transient solver at zero speed equals the plain sum", "[bem][blocked][heavy]") {
   const bool lid = GENERATE(false, true);
   bem::HistoryOptions opt;
   opt.kernel_table = table();
@@ -106,7 +106,7 @@ TEST_CASE("Blocked memory sum: the transient solver at zero speed equals the pla
   }
 }
 
-TEST_CASE("Blocked memory sum: the transient solver at forward speed equals the plain sum", "[bem][blocked][speed]") {
+TEST_CASE("Blocked memory sum: the transient solver at forward speed equals the plain sum", "[bem][blocked][speed][heavy]") {
   const bool lid = GENERATE(false, true);
   bem::HistoryOptions opt;
   opt.kernel_table = table();
@@ -125,7 +125,7 @@ TEST_CASE("Blocked memory sum: the transient solver at forward speed equals the 
   }
 }
 
-TEST_CASE("Blocked memory sum: several right-hand sides against a hand-written loop", "[bem][blocked]") {
+TEST_CASE("Blocked memory sum: several right-hand sides against a hand-written loop", "[bem][blocked][heavy]") {
   const bool cache = GENERATE(true, false);
   const bem::BemPanels panels = bem::prepare_panels(wigley());
   bem::HistoryOptions opt;
@@ -178,7 +178,7 @@ TEST_CASE("Blocked memory sum: several right-hand sides against a hand-written l
   CHECK_THROWS_AS(memory.push(sigma.back(), 1.0), Error);  // beyond the history length
 }
 
-TEST_CASE("Blocked memory sum: the re-compute history gives the cached results", "[bem][blocked]") {
+TEST_CASE("Blocked memory sum: the re-compute history gives the cached results", "[bem][blocked][heavy]") {
   bem::HistoryOptions opt;
   opt.kernel_table = table();
   opt.dt = 0.2;

@@ -37,7 +37,7 @@ double relative(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 
 }  // namespace
 
-TEST_CASE("Level 3 on an unchanged mesh equals the level-1 cached convolution to rounding", "[bem][level3]") {
+TEST_CASE("Level 3 on an unchanged mesh equals the level-1 cached convolution to rounding", "[bem][level3][heavy]") {
   const geometry::WigleyHull hull;
   const geometry::PanelMesh mesh = geometry::panelise_wetted(hull, {8, 3});
   const double dt = 0.4;
@@ -79,7 +79,7 @@ TEST_CASE("Level 3 on an unchanged mesh equals the level-1 cached convolution to
 }
 
 TEST_CASE("Level 3 keeps past sources at their past positions: a translated mesh sees its own history shifted",
-          "[bem][level3]") {
+          "[bem][level3][heavy]") {
   // The memory sum depends on the earth-frame offset p*(t) − q*(τ) + U (t − τ) e_x only: a mesh fixed
   // in the ship frame advancing at U, and the same mesh at rest in a frame that does not advance but
   // moved by U t at every step, have their sources at the same earth positions, hence the same memory.

@@ -194,7 +194,7 @@ TEST_CASE("Recorded radiation potentials reproduce A(w) and B(w) of the impulse 
 }
 
 TEST_CASE("Hemisphere excitation from diffraction agrees with Haskind over 0.1 <= ka <= 2.5 (interior lid)",
-          "[bem][excitation][validation]") {
+          "[bem][excitation][validation][heavy]") {
   // 3 % of the curve's peak, heave and surge, complex values (phase included). Both paths carry
   // the interior lid (rankine_system.hpp, LidOptions): without it the hemisphere's first irregular
   // frequency (ka ≈ 2.6 on 144 panels) rings in both runs, differently: measured without the lid,
@@ -213,7 +213,7 @@ TEST_CASE("Hemisphere excitation from diffraction agrees with Haskind over 0.1 <
 }
 
 TEST_CASE("Hemisphere heave: diffraction agrees with Haskind up to ka 2.2, and B33 = w^3 |X3|^2 / (2 rho g^3)",
-          "[bem][excitation][validation]") {
+          "[bem][excitation][validation][heavy]") {
   // The far-field energy relation of an axisymmetric body in deep water (Newman 1977, Marine
   // Hydrodynamics, ch. 6:
   // B_jj = k/(8πρg c_g) ∫|X_j(β)|² dβ, c_g = g/2ω), with B33 from the radiation impulse response

@@ -18,7 +18,7 @@ struct PathResult { double a_forced, b_forced, a_irf, b_irf; };
 PathResult two_paths(int n_azimuth, double dt_nd, double ramp_periods, double total_periods, bool lid = false);
 }  // namespace
 
-TEST_CASE("Forced heave at steady state gives the impulse-response A33 and B33", "[bem][radiation]") {
+TEST_CASE("Forced heave at steady state gives the impulse-response A33 and B33", "[bem][radiation][heavy]") {
   // ka = 0.8, 64 panels, Δt √(g/a) = 0.2, ramp 2 periods, record 8 periods (fit the last 3).
   // Measured: the forced path is stable to 0.1 % in Δt (0.2 → 0.05) and in record length (8 → 32
   // periods); the impulse-response path is not: its K(t) carries the interior (irregular-frequency)
@@ -37,7 +37,7 @@ TEST_CASE("Forced heave at steady state gives the impulse-response A33 and B33",
   CHECK(std::abs(r.b_forced - 0.2899) < 0.04 * 0.341);
 }
 
-TEST_CASE("With the interior lid the two paths agree within 1 %", "[bem][radiation][irregular]") {
+TEST_CASE("With the interior lid the two paths agree within 1 %", "[bem][radiation][irregular][heavy]") {
   // The same run with the lid (rankine_system.hpp): the impulse response no longer carries the
   // growing interior mode, so its transforms no longer move with the record length (A33 at ka 0.8:
   // 0.4905, 0.4903 for 8 and 16 periods, against 0.478, 0.492 without the lid). Measured: forced

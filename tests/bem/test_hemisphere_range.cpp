@@ -90,7 +90,7 @@ Worst hemisphere_errors(int n_azimuth, bool remove_rings) {
 }  // namespace
 
 TEST_CASE("Hemisphere heave and surge A, B within 3 % of the peaks over 0.1 <= ka <= 3.0 at 1024 panels, converging",
-          "[bem][radiation][validation][irregular]") {
+          "[bem][radiation][validation][irregular][heavy]") {
   const Worst coarse = hemisphere_errors(16, true);
   const Worst fine = hemisphere_errors(32, true);
   CHECK(fine.a33 < 0.03);

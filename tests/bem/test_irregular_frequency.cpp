@@ -86,7 +86,7 @@ HulmeError hulme_error(const bem::RadiationIrf& irf, double ka) {
 }  // namespace
 
 TEST_CASE("Without a lid the heave impulse response rings at the interior eigenfrequency and grows, whatever the time step",
-          "[bem][radiation][irregular]") {
+          "[bem][radiation][irregular][heavy]") {
   // 64 panels, record 80 √(a/g). The physical K33 has decayed below 0.5 % of K33(0) by t = 20;
   // what remains is the interior (irregular-frequency) mode near ka 2.69 on this mesh. Its growth
   // is the same for Δt √(g/a) = 0.2 and 0.14 (measured amplitude ratios [60,80) / [20,40) 1.111 and
@@ -112,7 +112,7 @@ TEST_CASE("Without a lid the heave impulse response rings at the interior eigenf
   CHECK(std::abs(ratio[0] - ratio[1]) < 0.03);
 }
 
-TEST_CASE("The interior lid removes the ring and its growth", "[bem][radiation][irregular]") {
+TEST_CASE("The interior lid removes the ring and its growth", "[bem][radiation][irregular][heavy]") {
   // 64 panels, as above (without the lid: 0.084 at [20,40), growing). Measured with the lid:
   // 0.028 at [20,40), 0.012 at [60,80), the mode of the layer above the lid (ka ≈ 4–6 here).
   const double dt_nd = 0.2;
@@ -125,7 +125,7 @@ TEST_CASE("The interior lid removes the ring and its growth", "[bem][radiation][
 }
 
 TEST_CASE("Near the irregular frequency (2 <= ka <= 3) the lid gives Hulme's A33, B33 within 3 % of the peaks",
-          "[bem][radiation][irregular][validation]") {
+          "[bem][radiation][irregular][validation][heavy]") {
   // 144 panels, Δt √(g/a) = 0.15, record 30 √(a/g), as the Hulme test of test_radiation.cpp,
   // where, without the lid, B33 at ka = 2.5 is off by 17.6 % of its peak (the ring at ka 2.61).
   // Measured with the lid: |ΔA33| 2.4, 2.1, 1.8 %, |ΔB33| 2.0, 1.9, 1.6 % at ka 2, 2.5, 3. The
@@ -214,7 +214,7 @@ TEST_CASE("Ring removal subtracts an undamped mode from a synthetic impulse resp
 }
 
 TEST_CASE("Ring removal finds the hemisphere's interior mode in K33 and restores A33, B33 near ka = 2.5",
-          "[bem][radiation][irregular][validation]") {
+          "[bem][radiation][irregular][validation][heavy]") {
   // 144 panels, record 40 √(a/g) (the fit window [20, 40]: on a 30 record the window [15, 30] still
   // holds some of the physical response; measured B33 at ka 2.5 then 3.1 % off after removal):
   // without treatment B33 at ka 2.5 is off by 17.6 % of its peak.

@@ -94,7 +94,7 @@ double first_harmonic(const Eigen::VectorXd& y, double dt) {
 }  // namespace
 
 TEST_CASE("Level-3 memory length: converges to the direct sums at Fn 0.2, within its tolerance, exact at the whole record",
-          "[bem][level3]") {
+          "[bem][level3][heavy]") {
   const double dt = 0.4, speed = 6.264;  // Fn 0.2 for L = 100 m
   const int steps = 60;                  // 24 s, four periods
   const Run direct = run(speed, std::numeric_limits<double>::infinity(), steps, dt);

@@ -41,7 +41,7 @@ bem::RadiationIrf hemisphere_heave_irf(int n_azimuth, double dt_nd, double durat
 
 }  // namespace
 
-TEST_CASE("Infinite-frequency added mass of the hemisphere tends to half the displaced mass", "[bem][radiation]") {
+TEST_CASE("Infinite-frequency added mass of the hemisphere tends to half the displaced mass", "[bem][radiation][heavy]") {
   // φ = 0 on z = 0: the hemisphere and its antisymmetric image are a sphere translating in
   // unbounded fluid, whose added mass is half its displaced mass: A33∞ = ρ π a³ / 3.
   const geometry::Hemisphere body(1.0);
@@ -74,7 +74,7 @@ TEST_CASE("Infinite-frequency added mass of the hemisphere tends to half the dis
   CHECK(previous < 0.025);
 }
 
-TEST_CASE("Hemisphere heave A33(ω), B33(ω) from the impulse response agree with Hulme (1982)", "[bem][radiation][validation]") {
+TEST_CASE("Hemisphere heave A33(ω), B33(ω) from the impulse response agree with Hulme (1982)", "[bem][radiation][validation][heavy]") {
   // 144 panels, Δt √(g/a) = 0.15, record 30 √(a/g): a fast test. Tolerance: 4 % of the curve's peak
   // (A33 peak 0.876, B33 peak 0.341) over 0.1 ≤ ka ≤ 2.0. The first irregular frequency of the
   // hemisphere (ka ≈ 2.5) is outside this range: see the test below.

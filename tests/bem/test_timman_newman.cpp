@@ -130,7 +130,7 @@ TEST_CASE("Timman-Newman at infinite frequency: the momentum-flux identity holds
 }
 
 TEST_CASE("Timman-Newman for the complete heave-pitch coefficients: Tuck's form satisfies it to the discretisation error, the direct form does not",
-          "[bem][speed][validation]") {
+          "[bem][speed][validation][heavy]") {
   // Wigley hull, Fn 0.2, Δt 0.25 s, record 60 s, ω 0.5 … 2 rad/s; defect relative to √(|T33||T55|),
   // against which |T35| itself is 0.14 … 0.61. Measured: Tuck's form 0.144 (72 panels), 0.111 (288);
   // the direct form 0.611 (72). The Tuck-form residual is not the time step (0.151 at Δt 0.125),

@@ -65,7 +65,7 @@ cli::RunArgs args_for(const fs::path& case_file, const fs::path& out) {
 }  // namespace
 
 TEST_CASE("seakeep run: stopped at a random step and resumed, the outputs equal the uninterrupted run's",
-          "[cli][checkpoint]") {
+          "[cli][checkpoint][heavy]") {
   const fs::path root = fresh_dir("random");
   for (const int level : {1, 2}) {
     const fs::path case_file = write_case(root, case_text(level, 16.5));
@@ -135,7 +135,7 @@ TEST_CASE("seakeep run --resume: a checkpoint of another case, or none, is refus
 }
 
 TEST_CASE("seakeep run: Ctrl-C (SIGINT) or SIGTERM writes a checkpoint and exits 130 or 143, and --resume completes the run",
-          "[cli][checkpoint]") {
+          "[cli][checkpoint][heavy]") {
   const int signal_number = GENERATE(SIGINT, SIGTERM);
   INFO("signal " << signal_number);
   const fs::path root = fresh_dir(signal_number == SIGINT ? "sigint" : "sigterm");

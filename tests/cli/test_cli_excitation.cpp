@@ -48,7 +48,7 @@ std::vector<std::vector<double>> numeric_rows(std::istream& in) {
 
 }  // namespace
 
-TEST_CASE("excitation CSV: header, six modes per frequency, heave against Hulme through the energy relation", "[cli]") {
+TEST_CASE("excitation CSV: header, six modes per frequency, heave against Hulme through the energy relation", "[cli][heavy]") {
   // Hemisphere a = 1 m, about 100 panels, waves travelling to +x (heading 0), ka = 0.5 and 1.0.
   // Reference: Hulme's (1982) B33 with B33 = ω³|X3|²/(2ρg³) gives |X3| = √(4π b/(3 ka))/π ρgπa²
   // (b = B33/(ρω 2/3 πa³)): 0.5365 and 0.3247 at ka 0.5 and 1.0; tolerance 6 % on this coarse

@@ -185,7 +185,7 @@ double patch_elevation(const std::vector<double>& patch, double x, double y) {
   return (1 - a) * (1 - b) * z(i, j) + a * (1 - b) * z(i + 1, j) + (1 - a) * b * z(i, j + 1) + a * b * z(i + 1, j + 1);
 }
 
-TEST_CASE("run --vtk-every at levels 3 and 4 writes every written step's own wetted mesh", "[cli][vtk][level3]") {
+TEST_CASE("run --vtk-every at levels 3 and 4 writes every written step's own wetted mesh", "[cli][vtk][level3][heavy]") {
   for (const int level : {3, 4}) {
     INFO("level " << level);
     const fs::path dir = fresh_dir("vtk_level" + std::to_string(level));
@@ -243,7 +243,7 @@ TEST_CASE("run --vtk-every at levels 3 and 4 writes every written step's own wet
   }
 }
 
-TEST_CASE("run --vtk-every at level 3 follows the panel count as the re-panelised mesh changes", "[cli][vtk][level3]") {
+TEST_CASE("run --vtk-every at level 3 follows the panel count as the re-panelised mesh changes", "[cli][vtk][level3][heavy]") {
   // The main job's case (Wigley, Fn 0.2, kA 0.08, ramped over 12 s) at level 3 on 12 × 3 panels a side,
   // dt 0.2 for 12 s: the mesh has 72 quadrilaterals at rest and, at t = 12 s, 68 panels of which 4
   // are triangles (a station whose wetted girth has shrunk gets fewer girth panels).
@@ -284,7 +284,7 @@ TEST_CASE("run --vtk-every at level 3 follows the panel count as the re-panelise
   CHECK(triangles > 0);
 }
 
-TEST_CASE("timeseries.csv and summary.json are what docs/outputs.md says", "[cli][docs]") {
+TEST_CASE("timeseries.csv and summary.json are what docs/outputs.md says", "[cli][docs][heavy]") {
   const fs::path dir = fresh_dir("outputs");
   REQUIRE(run_tiny(dir, "") == 0);
   const fs::path out = dir / "out";
@@ -345,7 +345,7 @@ TEST_CASE("timeseries.csv and summary.json are what docs/outputs.md says", "[cli
   CHECK(top_irregular == documented_top);
 }
 
-TEST_CASE("run at level 4 (body exact) writes the re-panelised and mapped mesh bounds into summary.json", "[cli][level4]") {
+TEST_CASE("run at level 4 (body exact) writes the re-panelised and mapped mesh bounds into summary.json", "[cli][level4][heavy]") {
   const fs::path dir = fresh_dir("level4");
   REQUIRE(run_tiny(dir, "--quiet --set level=4 --set time.dt=0.3 --set time.duration=15") == 0);
   const std::string summary = read_text(dir / "out" / "summary.json");

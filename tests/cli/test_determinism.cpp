@@ -162,7 +162,7 @@ void check_motions_agree(const std::vector<motion::TimeSample>& serial, const st
 
 }  // namespace
 
-TEST_CASE("seakeep run: the same case and seed give a bit-identical timeseries.csv", "[cli][determinism]") {
+TEST_CASE("seakeep run: the same case and seed give a bit-identical timeseries.csv", "[cli][determinism][heavy]") {
   const fs::path a = scratch("repeat_a"), b = scratch("repeat_b"), c = scratch("other_seed");
   const std::string case_name = "fig16_wigley_fn030_ittc_hs5_t8.toml";
   REQUIRE(run_cli(case_name, small_irregular, a, 2) == 0);
@@ -179,7 +179,7 @@ TEST_CASE("seakeep run: the same case and seed give a bit-identical timeseries.c
 }
 
 TEST_CASE("seakeep run: 1 and 2 OpenMP threads give the same timeseries.csv to its printed digits",
-          "[cli][determinism]") {
+          "[cli][determinism][heavy]") {
   const fs::path one = scratch("threads_1"), two = scratch("threads_2");
   const std::string case_name = "fig16_wigley_fn030_ittc_hs5_t8.toml";
   REQUIRE(run_cli(case_name, small_irregular, one, 1) == 0);
@@ -198,7 +198,7 @@ TEST_CASE("seakeep run: 1 and 2 OpenMP threads give the same timeseries.csv to i
   }
 }
 
-TEST_CASE("simulate: 1 and 2 OpenMP threads agree to 1e-12 relative at full precision", "[cli][determinism]") {
+TEST_CASE("simulate: 1 and 2 OpenMP threads agree to 1e-12 relative at full precision", "[cli][determinism][heavy]") {
   {
     const auto serial = simulate_small(1);
     const auto parallel = simulate_small(2);
@@ -245,7 +245,7 @@ TEST_CASE("seakeep run refuses a convolution history over the memory budget befo
 // are now summed in fixed chunks added in chunk order, whatever the threads
 // (bem/convolution_history.cpp): the runs are bit-identical, which is asserted beside the 1e-12.
 TEST_CASE("simulate at Fn 0.2: 1 and 2 OpenMP threads agree to 1e-12 relative at full precision",
-          "[cli][determinism]") {
+          "[cli][determinism][heavy]") {
   const auto serial = simulate_forward(1);
   const auto parallel = simulate_forward(2);
   REQUIRE(serial.size() == 81);
@@ -267,7 +267,7 @@ TEST_CASE("simulate at Fn 0.2: 1 and 2 OpenMP threads agree to 1e-12 relative at
 }
 
 TEST_CASE("seakeep run at Fn 0.2: the same timeseries.csv run to run and with 1 and 2 threads",
-          "[cli][determinism]") {
+          "[cli][determinism][heavy]") {
   const fs::path one = scratch("forward_1"), two = scratch("forward_2"), again = scratch("forward_2_again");
   const std::string case_name = "fig06_wigley_fn020_wl12_ka008.toml";
   REQUIRE(run_cli(case_name, small_forward, one, 1) == 0);

@@ -106,7 +106,7 @@ TEST_CASE("limits: seakeep run is refused over --memory-limit and runs with --si
 }
 
 TEST_CASE("limits: a level-3 run whose past-surface history would not fit is refused before the first step",
-          "[cli][limits][level3]") {
+          "[cli][limits][level3][heavy]") {
   // fig06 (Wigley, Fn 0.2) at level 3 on 12 × 3 panels per side (72 panels, 24 waterline segments at
   // speed) for 9 s at dt 0.3: 31 stored surfaces (the harmonic summary needs one encounter period, 6 s).
   const std::vector<std::string> small = {"level=3", "time.duration=9.0", "time.dt=0.3", "output.transient=0",

@@ -36,7 +36,7 @@ std::string level3_series(const std::string& name, const std::string& extra) {
 
 }  // namespace
 
-TEST_CASE("case file [nonlinear]: memory length and dry-point rule reach the level-3 run", "[cli][level3]") {
+TEST_CASE("case file [nonlinear]: memory length and dry-point rule reach the level-3 run", "[cli][level3][heavy]") {
   const std::string direct = level3_series("direct", "");
   CHECK(level3_series("whole", "--set nonlinear.memory_length=8") == direct);
   CHECK(level3_series("one_step", "--set nonlinear.memory_length=0.5") != direct);

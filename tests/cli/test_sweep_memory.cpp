@@ -38,7 +38,7 @@ const char* first_case = "wl1.2_dur8_transient0_nl16_ng4";
 
 }  // namespace
 
-TEST_CASE("sweep: the cases running at once share --memory-limit", "[cli][sweep][limits]") {
+TEST_CASE("sweep: the cases running at once share --memory-limit", "[cli][sweep][limits][heavy]") {
   const fs::path two = seakeep::cli_test::scratch("sweep_memory", "two_at_a_time");
   CHECK(sweep(two, "--jobs 2 --memory-limit 50M") == 5);  // some cases failed
   const std::string log = slurp(two / "log.txt");

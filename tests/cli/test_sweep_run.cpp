@@ -239,7 +239,7 @@ TEST_CASE("sweep: a sweep killed midway resumes, skipping the finished cases, to
 }
 
 #ifdef SEAKEEP_TEST_MPIEXEC
-TEST_CASE("sweep: mpirun with 1, 2 and 4 ranks gives the same sweep.csv as a local sweep", "[cli][sweep][mpi]") {
+TEST_CASE("sweep: mpirun with 1, 2 and 4 ranks gives the same sweep.csv as a local sweep", "[cli][sweep][mpi][heavy]") {
   const fs::path dir = setup("mpi");
   CHECK(sweep(dir, "local", "--jobs 2") == 5);
   const std::string local = slurp(dir / "local" / "sweep.csv");

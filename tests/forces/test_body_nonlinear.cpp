@@ -45,7 +45,7 @@ double scaled(const Vec6& a, const Vec6& b, double scale) { return (a - b).cwise
 
 }  // namespace
 
-TEST_CASE("Level 3 with the hull held at its mean pose equals level 1 to rounding (Fn 0 and 0.2)", "[forces][level3]") {
+TEST_CASE("Level 3 with the hull held at its mean pose equals level 1 to rounding (Fn 0 and 0.2)", "[forces][level3][heavy]") {
   const int steps = 16;
   const double dt = 0.6;
   for (double speed : {0.0, 0.2 * std::sqrt(default_gravity * 100.0)}) {

@@ -97,7 +97,7 @@ ForcedRun forced(double speed, int mode, bool m_terms, bool steady, double omega
 }  // namespace
 
 TEST_CASE("Forward speed: fore-aft mirror, m-term superposition and the velocity-part Timman-Newman relation",
-          "[forces][speed]") {
+          "[forces][speed][heavy]") {
   // Fn 0.2 on the 100 m Wigley, ω = 0.5 rad/s (τ = Uω/g = 0.32).
   const double u = 0.2 * std::sqrt(default_gravity * 100.0);
   const double omega = 0.5;
@@ -130,7 +130,7 @@ TEST_CASE("Forward speed: fore-aft mirror, m-term superposition and the velocity
   CHECK(pitch.pitch.imag() < 0.0);
 }
 
-TEST_CASE("Forward speed: U -> 0 is the zero-speed model", "[forces][speed]") {
+TEST_CASE("Forward speed: U -> 0 is the zero-speed model", "[forces][speed][heavy]") {
   const ForcedRun zero = forced(0.0, 2, true, true, 0.8);
   const ForcedRun tiny = forced(1e-7, 2, true, true, 0.8);
   INFO("T33 " << zero.heave << " at U = 0, " << tiny.heave << " at U = 1e-7 m/s");

@@ -126,7 +126,7 @@ ReentryResult run(forces::DryPointRule rule, double dt, double speed) {
 }  // namespace
 
 TEST_CASE("Level 3: dphi/dt on panels re-entering the water stays of the size of the panels wet throughout",
-          "[forces][level3][reentry]") {
+          "[forces][level3][reentry][heavy]") {
   const double dt = 0.4;                                // T/22 of the 8.77 s wave
   const double U = 0.2 * std::sqrt(default_gravity * 100.0);  // Fn 0.2, L = 100 m
   const ReentryResult c = run(forces::DryPointRule::continued, dt, U);

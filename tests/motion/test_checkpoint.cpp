@@ -97,7 +97,7 @@ double interrupted_difference(const motion::SimulationSetup& setup, int stop) {
 }  // namespace
 
 TEST_CASE("checkpoint: a run stopped at a random step and resumed equals the uninterrupted run bit for bit",
-          "[motion][checkpoint]") {
+          "[motion][checkpoint][heavy]") {
   std::mt19937 draw(20261213);
   std::uniform_int_distribution<int> step(1, 78);
   SECTION("level 1, regular head wave") {

@@ -39,7 +39,7 @@ Decay measure(const std::vector<motion::TimeSample>& samples, int dof) {
 
 }  // namespace
 
-TEST_CASE("Hemisphere heave free decay: period within 2 % and decay within 10 % of A33, B33, C33", "[motion][decay]") {
+TEST_CASE("Hemisphere heave free decay: period within 2 % and decay within 10 % of A33, B33, C33", "[motion][decay][heavy]") {
   const double a = 1.0;
   const double g = default_gravity;
   const auto hull = std::make_shared<geometry::Hemisphere>(a);

@@ -125,7 +125,7 @@ Prediction predict(const bem::RadiationIrf& irf, int dof, double mass, double re
 }  // namespace
 
 TEST_CASE("Wigley free decay at zero speed, heave and pitch: period within 2 % and decay within 10 % of A, B, C",
-          "[motion][decay][wigley]") {
+          "[motion][decay][wigley][heavy]") {
   const auto [dof, release] = GENERATE(table<int, double>({{2, 0.1}, {4, 0.004}}));  // heave 0.1 m, pitch 0.004 rad
   const char* name = dof == 2 ? "heave" : "pitch";
   const auto hull = std::make_shared<geometry::WigleyHull>();

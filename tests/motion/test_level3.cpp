@@ -15,7 +15,7 @@ using test::compare_levels;
 using test::RunSpec;
 
 TEST_CASE("Level 3 agrees with level 1 at kA = 0.001 (Wigley, λ/L 1.2, head seas, Fn 0, 128 panels, T/24)",
-          "[motion][level3]") {
+          "[motion][level3][heavy]") {
   RunSpec spec;
   spec.steps_per_period = 24;
   spec.fk_subdivision = 2;
@@ -45,7 +45,7 @@ TEST_CASE("Level 3 agrees with level 1 at kA = 0.001 and Fn 0.2 without the stea
 }
 
 TEST_CASE("Level 3 in calm water: a heave offset decays to the hydrostatic equilibrium (Wigley, Fn 0)",
-          "[motion][level3]") {
+          "[motion][level3][heavy]") {
   motion::SimulationSetup s;
   s.hull = std::make_shared<geometry::WigleyHull>();
   s.level = forces::Level::body_nonlinear;

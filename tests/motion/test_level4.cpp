@@ -61,7 +61,7 @@ double largest(const Vec6& a) { return a.cwiseAbs().maxCoeff(); }
 
 }  // namespace
 
-TEST_CASE("Level 4 with a constant incident elevation is level 3 for the hull shifted by it", "[motion][level4]") {
+TEST_CASE("Level 4 with a constant incident elevation is level 3 for the hull shifted by it", "[motion][level4][heavy]") {
   // The water stands at z = c: level 4 meshes the hull below z = c and maps it down by c, which is
   // the level-3 mesh of the hull lowered by c; its Froude–Krylov and hydrostatics, ρ g (c − z) over
   // the hull, are level 3's ρ g (−z) over the lowered hull. A heave decay from c + 0.3 m at level 4
@@ -162,7 +162,7 @@ TEST_CASE("Level 4 with a constant incident elevation: the hydrodynamics of a pr
 }
 
 TEST_CASE("Level 4 agrees with level 1 at kA = 0.001 (Wigley, λ/L 1.2, head seas, Fn 0, 128 panels, T/24)",
-          "[motion][level4]") {
+          "[motion][level4][heavy]") {
   test::RunSpec spec;
   spec.steps_per_period = 24;
   spec.fk_subdivision = 2;

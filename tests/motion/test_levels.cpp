@@ -47,7 +47,7 @@ double difference(const motion::SimulationResult& a, const motion::SimulationRes
 
 }  // namespace
 
-TEST_CASE("Levels 1 and 2 agree at kA = 0.001 and differ at kA = 0.08 (Wigley, λ/L 1.2, Fn 0)", "[forces][levels]") {
+TEST_CASE("Levels 1 and 2 agree at kA = 0.001 and differ at kA = 0.08 (Wigley, λ/L 1.2, Fn 0)", "[forces][levels][heavy]") {
   const auto l1_small = wigley_run(forces::Level::linear, 0.001);
   const auto l2_small = wigley_run(forces::Level::froude_krylov, 0.001);
   const double heave_small = difference(l1_small, l2_small, 2);

@@ -35,7 +35,7 @@ using namespace seakeep;
 using cd = std::complex<double>;
 
 TEST_CASE("Wigley Fn 0 head seas: level-1 time-domain heave and pitch RAOs within 3 % of the frequency-domain RAOs",
-          "[validation][rao][wigley]") {
+          "[validation][rao][wigley][heavy]") {
   const auto hull = std::make_shared<geometry::WigleyHull>();
   const double length = hull->particulars().length;
   const double g = default_gravity;
