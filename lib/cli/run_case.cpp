@@ -29,7 +29,6 @@
 #include <seakeep/geometry/offsets_hull.hpp>
 #include <seakeep/geometry/panel_mesh.hpp>
 #include <seakeep/geometry/panelise.hpp>
-#include <seakeep/green/rankine.hpp>
 #include <seakeep/io/case_file.hpp>
 #include <seakeep/motion/simulation.hpp>
 #include <seakeep/post/analysis.hpp>
@@ -283,8 +282,9 @@ class InterruptGuard {
   struct sigaction previous_term_ {};
 };
 
-/// Version of the checkpoint layout (the sections below and those of the layers).
-constexpr std::int64_t checkpoint_format = 1;
+/// Version of the checkpoint layout (the sections below and those of the layers). 2: the panel
+/// source strengths σ of levels 1–2.
+constexpr std::int64_t checkpoint_format = 2;
 constexpr std::int64_t byte_order_mark = 0x0102030405060708;
 
 }  // namespace
@@ -393,23 +393,17 @@ int run_case(const RunArgs& args, std::ostream& log) {
   int nearest_panel = -1;
   const double h = 1e-4;
 
-  // VTK: the mean wetted mesh φ is solved on at levels 1–2 (the force model's, rebuilt here and
-  // checked against the panel count of the callback), drawn at the body's displaced pose, and the
-  // incident wave on a patch of 2L × L around the hull.
+  // VTK: the force model's own wetted mesh with its panel values (write_vtk_step), and the incident
+  // wave on a patch of 2L × L around the hull.
   const fs::path vtk_dir = fs::path(args.out) / "vtk";
   const fs::path pvd_path = fs::path(args.out) / "run.pvd";
   std::vector<CollectionEntry> collection;
-  geometry::PanelMesh vtk_hull;
   Points patch_vertices;
   geometry::PanelIndices patch_panels;
   constexpr int patch_nx = 40;
   constexpr int patch_ny = 20;
-  geometry::PanelisationOptions whole = setup.wetted_mesh;
-  whole.half = false;
   if (args.vtk_every > 0) {
     fs::create_directories(vtk_dir);
-    // Levels 3–4 draw each written step's own wetted mesh (write_vtk_step), not the mean one.
-    if (c.level <= 2) vtk_hull = geometry::panelise_wetted(*setup.hull, whole);
     patch_vertices.resize((patch_nx + 1) * (patch_ny + 1), 3);
     patch_panels.resize(patch_nx * patch_ny, 4);
     for (int j = 0; j <= patch_ny; ++j) {
@@ -533,54 +527,28 @@ int run_case(const RunArgs& args, std::ostream& log) {
     for (int i = 0; i < n_columns; ++i) series << (i ? "," : "") << columns[i];
     series << "\n";
   }
-  // Levels 3–4: the step's own wetted mesh (ship frame, at the body's pose), the one the force model
-  // meshed at its accept (forces::BodyNonlinearForceModel::wetted_mesh(): the hull below z = 0 at
-  // level 3, the original, unmapped panels below η_I at level 4). The simulation loop hands the driver
-  // the model's panel values (TimeSample::panel_potential: collocation points, φ, ∂φ/∂t) but not the
-  // model nor its mesh, so the mesh is re-panelised here by the same call at the sample's pose and
-  // time, and checked panel for panel against the model's collocation points: a mesh that is not the
-  // model's is an error, never a silently wrong file.
-  auto vtk_level3_mesh = [&](const motion::TimeSample& s) {
-    const Pose pose = Pose::from_displacements(s.displacement, cog);
-    geometry::SurfaceElevation eta = geometry::calm_water();
-    if (c.level == 4 && setup.wave) {
-      const waves::IncidentWave* wave = setup.wave.get();
-      const double t = s.t;
-      const double shift = setup.speed * t;
-      eta = [wave, t, shift](double x, double y) { return wave->elevation(x + shift, y, t); };
-    }
-    geometry::PanelMesh mesh = geometry::full_mesh(geometry::panelise_below(*setup.hull, eta, pose, whole));
-    const forces::PanelPotential* pp = s.panel_potential;
-    const Index n = mesh.panel_count();
-    if (pp == nullptr || pp->collocation == nullptr || pp->potential.size() != n || pp->collocation->rows() != n) {
-      throw Error(fmt::format("--vtk-every: at t = {:.6g} s the force model has {} panels but the wetted mesh rebuilt for "
-                              "VTK output has {}",
-                              s.t, pp == nullptr ? 0 : pp->potential.size(), n));
-    }
-    const double tolerance = 1e-9 * std::max(1.0, p.length);
-    for (Index i = 0; i < n; ++i) {
-      Vec3 corners[4];
-      const int count = mesh.corner_count(i);
-      for (int corner = 0; corner < count; ++corner) corners[corner] = mesh.corner(i, corner);
-      const double off = (green::panel_centroid(corners, count) - pp->collocation->row(i).transpose()).norm();
-      if (!(off <= tolerance)) {
-        throw Error(fmt::format("--vtk-every: at t = {:.6g} s panel {} of the wetted mesh rebuilt for VTK output lies {:.3g} m "
-                                "from the force model's collocation point",
-                                s.t, i, off));
-      }
-    }
-    return mesh;
-  };
+  // The hull file draws the force model's own mesh (forces::PanelPotential::mesh): at levels 1–2 the
+  // mean wetted mesh φ is solved on, moved rigidly to the body's pose; at levels 3–4 the last
+  // accepted step's wetted mesh, already at the pose (ship frame; level 4: the original panels below
+  // η_I, not their map to z = 0). Its per-panel values are then the model's, panel for panel.
   auto write_vtk_step = [&](const motion::TimeSample& s) {
     const double shift = setup.speed * s.t;
-    if (c.level >= 3) vtk_hull = vtk_level3_mesh(s);
+    const forces::PanelPotential* pp = s.panel_potential;
+    if (pp == nullptr || pp->mesh == nullptr) {
+      throw Error(fmt::format("--vtk-every: at t = {:.6g} s the level-{} force model gives no wetted mesh for the VTK output",
+                              s.t, c.level));
+    }
+    const geometry::PanelMesh& vtk_hull = *pp->mesh;
     // Levels 1–2 move the mean mesh rigidly to the pose; levels 3–4 mesh it there already.
     const Vec6 pose = c.level >= 3 ? Vec6::Zero() : s.displacement;
     const Index n = vtk_hull.panel_count();
-    const forces::PanelPotential* pp = s.panel_potential;
-    if (pp != nullptr && pp->potential.size() != n) {
-      throw Error(fmt::format("--vtk-every: the force model has {} panels but the wetted mesh rebuilt for VTK output has {}",
-                              pp->potential.size(), n));
+    const Index collocation = pp->collocation == nullptr ? -1 : pp->collocation->rows();
+    if (vtk_hull.symmetry != geometry::Symmetry::none || pp->potential.size() != n || pp->dphi_dt.size() != n ||
+        pp->sigma.size() != n || collocation != n) {
+      throw Error(fmt::format("--vtk-every: at t = {:.6g} s the force model's wetted mesh has {} panels{} but its panel "
+                              "values {} potentials, {} dphi/dt, {} source strengths and {} collocation points",
+                              s.t, n, vtk_hull.symmetry != geometry::Symmetry::none ? " (a half mesh)" : "",
+                              pp->potential.size(), pp->dphi_dt.size(), pp->sigma.size(), collocation));
     }
     Points moved(vtk_hull.vertex_count(), 3);
     for (Index v = 0; v < moved.rows(); ++v) moved.row(v) = point_position(pose, cog, vtk_hull.vertex(v)).transpose();
@@ -600,14 +568,11 @@ int run_case(const RunArgs& args, std::ostream& log) {
       if (c.level >= 3) wet[i] = 1.0;
     }
     std::vector<CellField> fields;
-    if (pp != nullptr) {
-      p_disturbance = -c.rho * pp->dphi_dt;
-      fields.emplace_back("pressure", p_disturbance + p_incident + p_hydrostatic);
-      fields.emplace_back("phi", pp->potential);
-      fields.emplace_back("dphi_dt", pp->dphi_dt);
-    } else {
-      fields.emplace_back("pressure", p_incident + p_hydrostatic);
-    }
+    p_disturbance = -c.rho * pp->dphi_dt;
+    fields.emplace_back("pressure", p_disturbance + p_incident + p_hydrostatic);
+    fields.emplace_back("phi", pp->potential);
+    fields.emplace_back("dphi_dt", pp->dphi_dt);
+    fields.emplace_back("sigma", pp->sigma);
     fields.emplace_back("p_disturbance", p_disturbance);
     fields.emplace_back("p_incident", p_incident);
     fields.emplace_back("p_hydrostatic", p_hydrostatic);

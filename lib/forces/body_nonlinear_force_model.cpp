@@ -118,8 +118,10 @@ BodyNonlinearForceModel::BodyNonlinearForceModel(const BodyNonlinearModelOptions
   added_mass_ = -o.rho * weights_.transpose() * phi_inf_;
   panel_.potential = Eigen::VectorXd::Zero(n);
   panel_.dphi_dt = Eigen::VectorXd::Zero(n);
+  panel_.sigma = Eigen::VectorXd::Zero(n);
   panel_.collocation = &body_.collocation;
   panel_.normals = &body_.normals;
+  panel_.mesh = &body_.mesh;
 }
 
 geometry::SurfaceElevation BodyNonlinearForceModel::mapping_surface(double t) const {
@@ -370,7 +372,9 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
   // Panel values for derived responses.
   panel_.collocation = &p.collocation;
   panel_.normals = &p.normals;
+  panel_.mesh = &p.mesh;
   panel_.potential = previous_.back().phi;
+  panel_.sigma = sp.sigma;
   const Eigen::MatrixXd known = known_rates(state);
   dphi_dt_known_ = rate + solver_.impulsive_potential(known.col(0) + known.col(1));
   if (speed_ != 0.0) dphi_dt_known_ -= speed_ * sp.gradient_x;

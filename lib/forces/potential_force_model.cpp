@@ -86,8 +86,10 @@ PotentialForceModel::PotentialForceModel(const PotentialModelOptions& options)
   }
   panel_.collocation = &panels.collocation;
   panel_.normals = &panels.normals;
+  panel_.mesh = &panels.mesh;
   panel_.potential = Eigen::VectorXd::Zero(panels.size());
   panel_.dphi_dt = Eigen::VectorXd::Zero(panels.size());
+  panel_.sigma = Eigen::VectorXd::Zero(panels.size());
   dphi_dt_known_ = Eigen::VectorXd::Zero(panels.size());
 
   if (level_ == Level::froude_krylov) {
@@ -153,6 +155,7 @@ void PotentialForceModel::accept(const BodyState& state) {
   if (panel_memory_.size() == 2) panel_memory_.erase(panel_memory_.begin());
   panel_memory_.push_back(sp.memory);
   panel_.potential = sp.impulsive + sp.memory;
+  panel_.sigma = sp.sigma;
   dphi_dt_known_ = dmem;
   if (options_.wave) dphi_dt_known_ -= solver_->impulsive_potential(incident_normal_acceleration(state.t));
   if (speed_ != 0.0) {
@@ -264,6 +267,7 @@ void PotentialForceModel::save_state(StateWriter& out) const {
   for (const Eigen::VectorXd& v : panel_memory_) out.put(v);
   out.put(panel_.potential);
   out.put(panel_.dphi_dt);
+  out.put(panel_.sigma);
   out.put(dphi_dt_known_);
   solver_->save_state(out);
 }
@@ -287,7 +291,8 @@ void PotentialForceModel::restore_state(StateReader& in) {
   for (std::int64_t k = 0; k < held; ++k) panel_memory.emplace_back(in.get_matrix("a panel memory", n, 1));
   Eigen::VectorXd potential = in.get_matrix("the panel potential", n, 1);
   Eigen::VectorXd dphi_dt = in.get_matrix("the panel dphi/dt", n, 1);
-  Eigen::VectorXd known = in.get_matrix("the panel dphi/dt", n, 1);
+  Eigen::VectorXd sigma = in.get_matrix("the panel source strengths", n, 1);
+  Eigen::VectorXd known = in.get_matrix("the panel dphi/dt without the radiation impulsive part", n, 1);
   solver_->restore_state(in);
   if (static_cast<std::size_t>(solver_->steps_taken()) != projection.size()) {
     throw CheckpointError(fmt::format("{}: the force model has {} accepted steps but its solver {}: the checkpoint is "
@@ -299,6 +304,7 @@ void PotentialForceModel::restore_state(StateReader& in) {
   panel_memory_ = std::move(panel_memory);
   panel_.potential = std::move(potential);
   panel_.dphi_dt = std::move(dphi_dt);
+  panel_.sigma = std::move(sigma);
   dphi_dt_known_ = std::move(known);
 }
 

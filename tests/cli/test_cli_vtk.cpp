@@ -85,6 +85,10 @@ std::vector<double> data_array(const std::string& xml, const std::string& name) 
   return values;
 }
 
+/// The per-panel (cell) fields of a hull_NNNNNN.vtp file at every level (docs/outputs.md, "VTK output").
+const std::vector<std::string> hull_fields{"pressure", "phi", "dphi_dt", "sigma", "p_disturbance", "p_incident",
+                                           "p_hydrostatic", "wet"};
+
 /// A hull_NNNNNN.vtp file read back: its counts consistent (3 coordinates a point, one offset a
 /// panel, connectivity within the points) and every per-panel field one finite value a panel.
 /// Returns {points, panels}.
@@ -96,7 +100,8 @@ std::pair<int, int> check_hull_file(const std::string& hull) {
   REQUIRE(offsets.size() == static_cast<std::size_t>(polys));
   CHECK(data_array(hull, "connectivity").size() == static_cast<std::size_t>(offsets.back()));
   for (double index : data_array(hull, "connectivity")) CHECK((index >= 0 && index < points));
-  for (const char* field : {"pressure", "phi", "dphi_dt", "p_disturbance", "p_incident", "p_hydrostatic", "wet"}) {
+  CHECK(attributes(hull, "Name").size() >= hull_fields.size());
+  for (const std::string& field : hull_fields) {
     INFO(field);
     const auto values = data_array(hull, field);
     CHECK(values.size() == static_cast<std::size_t>(polys));
@@ -105,8 +110,9 @@ std::pair<int, int> check_hull_file(const std::string& hull) {
   return {points, polys};
 }
 
-/// Names in the first column of the tables of one section ("## <title>") of docs/outputs.md.
-std::vector<std::string> documented(const std::string& section) {
+/// Names in the first column of the tables of one section ("## <title>") of docs/outputs.md (with
+/// `indented`: also of tables indented under a list item).
+std::vector<std::string> documented(const std::string& section, bool indented = false) {
   const std::string text = read_text(fs::path(SEAKEEP_DATA_DIR) / ".." / "docs" / "outputs.md");
   const auto start = text.find("## " + section);
   REQUIRE(start != std::string::npos);
@@ -115,6 +121,7 @@ std::vector<std::string> documented(const std::string& section) {
   std::vector<std::string> names;
   std::string line;
   while (std::getline(in, line)) {
+    if (indented) line.erase(0, line.find_first_not_of(' ') == std::string::npos ? 0 : line.find_first_not_of(' '));
     if (line.rfind("| `", 0) != 0) continue;
     const auto close = line.find('`', 3);
     names.push_back(line.substr(3, close - 3));
@@ -159,6 +166,18 @@ TEST_CASE("run --vtk-every writes a ParaView collection whose files exist and pa
   double largest_phi = 0.0;
   for (double v : data_array(hull, "phi")) largest_phi = std::max(largest_phi, std::abs(v));
   CHECK(largest_phi > 1e-3);
+  // Nor is the source strength σ [m/s]: of the size of the incident velocities on the hull (ω A ≈
+  // 0.55 m/s for A = 0.76 m at λ = 120 m).
+  double largest_sigma = 0.0;
+  for (double v : data_array(hull, "sigma")) largest_sigma = std::max(largest_sigma, std::abs(v));
+  CHECK(largest_sigma > 1e-2);
+  CHECK(largest_sigma < 20.0);
+  // The fields are the documented ones (docs/outputs.md, "VTK output"), no more and no fewer.
+  CHECK(documented("VTK output", true) == hull_fields);
+  std::vector<std::string> names = attributes(hull, "Name");
+  names.erase(std::remove_if(names.begin(), names.end(), [](const std::string& n) { return n == "connectivity" || n == "offsets"; }),
+              names.end());
+  CHECK(names == hull_fields);
 
   // A wave file: the 40 × 20 patch, elevation within the wave amplitude (kA 0.04 at λ = 120 m: 0.76 m).
   const std::string wave = read_text(out / files[7]);
@@ -219,6 +238,13 @@ TEST_CASE("run --vtk-every at levels 3 and 4 writes every written step's own wet
       const auto xyz = data_array(hull, "");
       REQUIRE(xyz.size() == static_cast<std::size_t>(3 * points));
       for (double v : data_array(hull, "wet")) CHECK(v == 1.0);  // a re-panelised mesh is the wetted surface
+      // σ of the model's own mesh, not all zero once the ramped wave is there (t ≥ 3 s).
+      if (k > 0) {
+        double largest_sigma = 0.0;
+        for (double v : data_array(hull, "sigma")) largest_sigma = std::max(largest_sigma, std::abs(v));
+        CHECK(largest_sigma > 1e-3);
+        CHECK(largest_sigma < 20.0);
+      }
       // The wetted panels lie below z = 0 (level 3) or below the incident surface η_I (level 4, the
       // original, unmapped panels), η_I read from the step's own wave patch (bilinear on its 5 m grid:
       // ≤ A (k h)²/8 = 0.0065 m for A = 0.76 m, k h = 2π/24; 0.02 m allowed), with the waterline on it.

@@ -9,6 +9,7 @@
 #include <seakeep/core/types.hpp>
 #include <seakeep/geometry/hull_surface.hpp>
 #include <seakeep/geometry/hydrostatics.hpp>
+#include <seakeep/geometry/panel_mesh.hpp>
 
 namespace seakeep {
 class StateWriter;
@@ -74,12 +75,21 @@ struct ForceBreakdown {
 };
 
 /// The disturbance potential φ on the BEM panels at the last accepted step (earth frame, mean
-/// wetted hull at levels 1–2), for derived responses (rw2 = −(1/g) ∂φ/∂t, METHOD.md §8).
+/// wetted hull at levels 1–2), for derived responses (rw2 = −(1/g) ∂φ/∂t, METHOD.md §8) and the
+/// VTK surface output.
 struct PanelPotential {
   const Points* collocation = nullptr;  ///< N × 3
   const Points* normals = nullptr;      ///< N × 3, out of the body
+  /// The N panels these values belong to, panel for panel (whole surface, no mirror): levels 1–2 the
+  /// mean wetted mesh in the hull frame (the body moves it rigidly); levels 3–4 the last accepted
+  /// step's own wetted mesh, ship frame at the body's pose (level 4: the original panels below η_I,
+  /// not their map to z = 0). Null when the model has none.
+  const geometry::PanelMesh* mesh = nullptr;
   Eigen::VectorXd potential;            ///< φ = impulsive + memory [m²/s]
   Eigen::VectorXd dphi_dt;              ///< ∂φ/∂t (impulsive part from the accepted acceleration) [m²/s²]
+  /// Source strength σ of the accepted step on the body panels [m/s] (the solution of the body
+  /// condition A σ = v_n − memory, eq. 19; interior-lid strengths are not included).
+  Eigen::VectorXd sigma;
 };
 
 /// A force model: one virtual call per time-step evaluation (never per panel).
