@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/state_archive.hpp>
 #include <seakeep/core/watchdog.hpp>
 #include <seakeep/geometry/clip.hpp>
 #include <seakeep/green/rankine.hpp>
@@ -235,6 +236,109 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   past_.push_back(std::move(past));
   timings_.solve += seconds_since(start);
   return out;
+}
+
+void BodyNonlinearSolver::save_state(StateWriter& out) const {
+  out.section("bem.body_nonlinear_solver");
+  out.put(static_cast<std::int64_t>(options_.steps));
+  out.put(options_.dt);
+  out.put(options_.g);
+  out.put(options_.speed);
+  out.put(static_cast<std::int64_t>(options_.waterline_integral));
+  out.put(static_cast<std::int64_t>(options_.kernel_table != nullptr));
+  out.put(static_cast<std::int64_t>(options_.near_adaptive));
+  out.put(options_.near_ratio);
+  out.put(options_.memory_length);
+  out.put(static_cast<std::int64_t>(surface_set_));
+  if (surface_set_) geometry::save_mesh(out, panels_.mesh);
+  out.put(static_cast<std::int64_t>(past_.size()));
+  for (const PastSurface& p : past_) {
+    out.put(p.points);
+    out.put(p.strength);
+    out.put(p.density);
+    Eigen::MatrixXd corners(static_cast<Index>(p.corners.size()), 12);
+    for (std::size_t j = 0; j < p.corners.size(); ++j) {
+      for (int c = 0; c < 4; ++c) corners.block<1, 3>(static_cast<Index>(j), 3 * c) = p.corners[j][static_cast<std::size_t>(c)].transpose();
+    }
+    out.put(corners);
+    out.put(p.near_distance2);
+    out.put(p.radius);
+    out.put(static_cast<std::int64_t>(p.panels));
+    out.put(p.time);
+  }
+  out.put(convolution_);
+  out.put(static_cast<std::int64_t>(bytes_));
+  out.put(static_cast<std::int64_t>(evaluations_));
+  out.put(timings_.rankine);
+  out.put(timings_.coefficients);
+  out.put(timings_.solve);
+}
+
+void BodyNonlinearSolver::restore_state(StateReader& in) {
+  in.section("bem.body_nonlinear_solver");
+  in.expect("level-3 run length (steps)", static_cast<std::int64_t>(options_.steps));
+  in.expect("level-3 dt", options_.dt);
+  in.expect("level-3 gravity", options_.g);
+  in.expect("level-3 forward speed", options_.speed);
+  in.expect("level-3 waterline integral (0 off, 1 on)", static_cast<std::int64_t>(options_.waterline_integral));
+  in.expect("level-3 kernel (0 exact, 1 table)", static_cast<std::int64_t>(options_.kernel_table != nullptr));
+  in.expect("level-3 near-pair rule (0 centroid, 1 adaptive)", static_cast<std::int64_t>(options_.near_adaptive));
+  in.expect("level-3 near ratio", options_.near_ratio);
+  in.expect("level-3 memory length T_mem", options_.memory_length);
+  const bool surface = in.get_int() != 0;
+  geometry::PanelMesh mesh;
+  if (surface) mesh = geometry::restore_mesh(in, "the level-3 wetted mesh");
+  const std::int64_t count = in.get_int();
+  if (count < 0 || count > static_cast<std::int64_t>(options_.steps) + 1) {
+    throw CheckpointError(fmt::format("{}: {} past wetted surfaces do not fit a level-3 run of {} steps", in.what(), count,
+                                      options_.steps));
+  }
+  std::vector<PastSurface> past(static_cast<std::size_t>(count));
+  for (PastSurface& p : past) {
+    p.points = in.get_matrix();
+    const Index k = p.points.rows();
+    if (p.points.cols() != 3) {
+      throw CheckpointError(fmt::format("{}: past source points with {} columns, expected 3", in.what(), p.points.cols()));
+    }
+    p.strength = in.get_matrix("a past surface's strengths", k, 1);
+    p.density = in.get_matrix();
+    const Index n = p.density.rows();
+    if (p.density.cols() != 1 || n > k) {
+      throw CheckpointError(fmt::format("{}: {} past panel densities for {} source points", in.what(), n, k));
+    }
+    const Eigen::MatrixXd corners = in.get_matrix("a past surface's panel corners", n, 12);
+    p.corners.resize(static_cast<std::size_t>(n));
+    for (Index j = 0; j < n; ++j) {
+      for (int c = 0; c < 4; ++c) p.corners[static_cast<std::size_t>(j)][static_cast<std::size_t>(c)] = corners.block<1, 3>(j, 3 * c).transpose();
+    }
+    p.near_distance2 = in.get_matrix("a past surface's near distances", n, 1);
+    p.radius = in.get_matrix("a past surface's panel radii", n, 1);
+    in.expect("a past surface's panel count", static_cast<std::int64_t>(n));
+    p.panels = n;
+    p.time = in.get_double();
+  }
+  Eigen::VectorXd convolution = in.get_matrix();
+  const std::int64_t bytes = in.get_int();
+  const std::int64_t evaluations = in.get_int();
+  BodyNonlinearTimings timings;
+  timings.rankine = in.get_double();
+  timings.coefficients = in.get_double();
+  timings.solve = in.get_double();
+  if (surface) {
+    set_surface(mesh);
+    if (convolution.size() != 0 && convolution.size() != panels_.size()) {
+      throw CheckpointError(fmt::format("{}: {} convolution values for the {} panels of the level-3 wetted mesh", in.what(),
+                                        convolution.size(), panels_.size()));
+    }
+  } else {
+    surface_set_ = false;
+  }
+  past_ = std::move(past);
+  past_.reserve(static_cast<std::size_t>(options_.steps) + 1);
+  convolution_ = std::move(convolution);
+  bytes_ = static_cast<std::size_t>(bytes);
+  evaluations_ = static_cast<std::size_t>(evaluations);
+  timings_ = timings;
 }
 
 Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eigen::VectorXd& sigma, const Points& points) {

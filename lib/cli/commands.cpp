@@ -453,8 +453,8 @@ int run(int argc, char** argv) {
                     "keep the memory coefficients in single precision: half the history's memory, memory sums to ~1e-6");
   run_cmd->add_flag("--quiet", run_args.quiet, "no progress bar and no opening line: only the final summary line on stderr");
   run_cmd->add_option("--checkpoint-every", run_args.checkpoint_every,
-                      "every N steps write the restartable state of the run to OUT/checkpoint.skc (atomically; levels "
-                      "1-2); Ctrl-C writes one in any case and exits with status 130 (SIGTERM: 143)")
+                      "every N steps write the restartable state of the run to OUT/checkpoint.skc (atomically; "
+                      "every level); Ctrl-C writes one in any case and exits with status 130 (SIGTERM: 143)")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--resume", run_args.resume,
                     "continue the run from OUT/checkpoint.skc (same CASE, --set values and --out): the result is that "

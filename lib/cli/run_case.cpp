@@ -283,7 +283,7 @@ class InterruptGuard {
 };
 
 /// Version of the checkpoint layout (the sections below and those of the layers). 2: the panel
-/// source strengths σ of levels 1–2.
+/// source strengths σ of levels 1–2 and the state of levels 3–4.
 constexpr std::int64_t checkpoint_format = 2;
 constexpr std::int64_t byte_order_mark = 0x0102030405060708;
 
@@ -341,10 +341,6 @@ int run_case(const RunArgs& args, std::ostream& log) {
   SEAKEEP_VERIFY(args.vtk_every >= 0, "--vtk-every {}: give a number of steps ≥ 1 (0: no VTK output)", args.vtk_every);
 
   SEAKEEP_VERIFY(args.checkpoint_every >= 0, "--checkpoint-every {}: give a number of steps ≥ 1 (0: none)", args.checkpoint_every);
-  SEAKEEP_VERIFY((args.checkpoint_every == 0 && !args.resume) || c.level <= 2,
-                 "{}: checkpoint and restart support levels 1 and 2 (level {} re-panelises the hull every step and "
-                 "does not save its state yet); run without it or with --set level=1 or 2",
-                 args.resume ? "--resume" : "--checkpoint-every", c.level);
 
   // The memory budget (issue 8): the run's history and matrices are sized against it in check_setup,
   // before the assembly and before any output; a refusal names the budget's source.
@@ -651,7 +647,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
   const InterruptGuard interrupt_guard(args.catch_interrupt);
   motion::RunControl control;
   control.checkpoint_every = args.checkpoint_every;
-  if (c.level <= 2) control.on_checkpoint = write_checkpoint;
+  control.on_checkpoint = write_checkpoint;
   SEAKEEP_VERIFY(args.stop_after >= 0 && (args.stop_after == 0 || args.stop_after > checkpoint_step),
                  "--stop-after {}: give a step after the checkpoint's step {} (0: run to the end)", args.stop_after,
                  checkpoint_step);
@@ -663,10 +659,8 @@ int run_case(const RunArgs& args, std::ostream& log) {
   const double wall_time = progress->elapsed();
   if (run.interrupted) {
     const double t_stop = data[0].empty() ? 0.0 : data[0].back();
-    const std::string saved =
-        c.level <= 2 ? fmt::format("wrote {} and {} up to it; continue with --resume (same case, --set values and --out)",
-                                   ckpt_path, series_path.string())
-                     : fmt::format("wrote {} up to it (no checkpoint at level {}: levels 1-2 only)", series_path.string(), c.level);
+    const std::string saved = fmt::format("wrote {} and {} up to it; continue with --resume (same case, --set values and --out)",
+                                          ckpt_path, series_path.string());
     fmt::print(log, "\nseakeep run: interrupted at t = {:.6g} s (step {} of {}); {}\n", t_stop, sample_index - 1,
                info.steps, saved);
     return interrupt_requested == SIGTERM ? exit_terminated : exit_interrupted;

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/state_archive.hpp>
 #include <seakeep/forces/exact_wrench.hpp>
 #include <seakeep/geometry/clip.hpp>
 #include <seakeep/geometry/hydrostatics.hpp>
@@ -423,6 +424,211 @@ ForceBreakdown BodyNonlinearForceModel::evaluate(const BodyState& state) const {
   evaluate_seconds_ += seconds_since(start);
   ++evaluate_calls_;
   return out;
+}
+
+namespace {
+
+void put_vec6s(StateWriter& out, const std::vector<Vec6>& values) {
+  Eigen::MatrixXd m(6, static_cast<Index>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i) m.col(static_cast<Index>(i)) = values[i];
+  out.put(m);
+}
+
+std::vector<Vec6> get_vec6s(StateReader& in, const char* name) {
+  const Eigen::MatrixXd m = in.get_matrix();
+  if (m.rows() != 6 && m.cols() > 0) throw CheckpointError(fmt::format("{}: {} has {} rows, expected 6", in.what(), name, m.rows()));
+  std::vector<Vec6> values(static_cast<std::size_t>(m.cols()));
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = m.col(static_cast<Index>(i));
+  return values;
+}
+
+constexpr Index record_fields = 11;
+
+Eigen::VectorXd record_column(const WettedMeshRecord& r) {
+  Eigen::VectorXd c(record_fields);
+  c << r.t, static_cast<double>(r.panels), r.triangles, r.max_aspect_ratio, r.min_area, r.max_area, r.volume,
+      r.mapping_max_turn_deg, r.mapping_min_area_ratio, r.elevation_min, r.elevation_max;
+  return c;
+}
+
+WettedMeshRecord record_from(const Eigen::VectorXd& c) {
+  WettedMeshRecord r;
+  r.t = c[0];
+  r.panels = static_cast<Index>(c[1]);
+  r.triangles = static_cast<int>(c[2]);
+  r.max_aspect_ratio = c[3];
+  r.min_area = c[4];
+  r.max_area = c[5];
+  r.volume = c[6];
+  r.mapping_max_turn_deg = c[7];
+  r.mapping_min_area_ratio = c[8];
+  r.elevation_min = c[9];
+  r.elevation_max = c[10];
+  return r;
+}
+
+}  // namespace
+
+void BodyNonlinearForceModel::save_state(StateWriter& out) const {
+  out.section("forces.body_nonlinear_force_model");
+  // What the constructor built from the options, checked on restore (a checkpoint of another case
+  // or level fails here with the value that differs, if the driver's checks let it through).
+  out.put(static_cast<std::int64_t>(level()));
+  out.put(static_cast<std::int64_t>(mean_.panel_count()));
+  out.put(dt_);
+  out.put(speed_);
+  out.put(static_cast<std::int64_t>(options_.common.steps));
+  out.put(static_cast<std::int64_t>(options_.exact_rankine_carry));
+  out.put(static_cast<std::int64_t>(options_.dry_points));
+  out.put(static_cast<std::int64_t>(options_.carry_neighbours));
+  out.put(static_cast<std::int64_t>(options_.common.memory_extrapolation));
+  out.put(options_.mapping_max_turn_deg);
+  put_vec6s(out, memory_force_);
+  Eigen::MatrixXd records(record_fields, static_cast<Index>(meshes_.size()));
+  for (std::size_t k = 0; k < meshes_.size(); ++k) records.col(static_cast<Index>(k)) = record_column(meshes_[k]);
+  out.put(records);
+  out.put(static_cast<std::int64_t>(profile_.accepts));
+  out.put(static_cast<std::int64_t>(profile_.dry_carried));
+  out.put(profile_.meshing);
+  out.put(profile_.solve);
+  out.put(profile_.carry);
+  out.put(evaluate_seconds_);
+  out.put(static_cast<std::int64_t>(evaluate_calls_));
+  // The last accepted step's original panels (level 4: below η_I; level 3: the solver's mesh).
+  if (options_.body_exact) geometry::save_mesh(out, body_.mesh);
+  out.put(Eigen::MatrixXd(g_now_));
+  out.put(Eigen::MatrixXd(added_mass_));
+  out.put(modes_);
+  out.put(weights_);
+  out.put(phi_inf_);
+  out.put(panel_.potential);
+  out.put(panel_.dphi_dt);
+  out.put(panel_.sigma);
+  out.put(dphi_dt_known_);
+  out.put(static_cast<std::int64_t>(previous_.size()));
+  for (const Accepted& a : previous_) {
+    out.put(Eigen::MatrixXd(a.pose.rotation));
+    out.put(Eigen::MatrixXd(a.pose.translation));
+    out.put(a.state.t);
+    out.put(Eigen::MatrixXd(a.state.displacement));
+    out.put(Eigen::MatrixXd(a.state.velocity));
+    out.put(Eigen::MatrixXd(a.g_now));
+    out.put(a.body_points);
+    out.put(a.body_normals);
+    out.put(a.phi);
+    if (options_.exact_rankine_carry) {
+      geometry::save_mesh(out, a.mesh);
+      out.put(a.sigma);
+      out.put(a.convolution);
+    }
+  }
+  solver_.save_state(out);
+}
+
+void BodyNonlinearForceModel::restore_state(StateReader& in) {
+  in.section("forces.body_nonlinear_force_model");
+  in.expect("force level", static_cast<std::int64_t>(level()));
+  in.expect("mean wetted panels", static_cast<std::int64_t>(mean_.panel_count()));
+  in.expect("dt", dt_);
+  in.expect("forward speed", speed_);
+  in.expect("steps", static_cast<std::int64_t>(options_.common.steps));
+  in.expect("exact Rankine carry (0 off, 1 on)", static_cast<std::int64_t>(options_.exact_rankine_carry));
+  in.expect("dry-point rule (0 zero, 1 continued)", static_cast<std::int64_t>(options_.dry_points));
+  in.expect("carry neighbours", static_cast<std::int64_t>(options_.carry_neighbours));
+  in.expect("memory extrapolation order", static_cast<std::int64_t>(options_.common.memory_extrapolation));
+  in.expect("level-4 mapping turn limit", options_.mapping_max_turn_deg);
+  std::vector<Vec6> force = get_vec6s(in, "the memory forces");
+  if (force.empty() || force.size() > static_cast<std::size_t>(options_.common.steps) + 1) {
+    throw CheckpointError(fmt::format("{}: {} accepted steps do not fit a level-3 run of {} steps", in.what(), force.size(),
+                                      options_.common.steps));
+  }
+  const Eigen::MatrixXd records = in.get_matrix("the wetted-mesh records", record_fields, static_cast<Index>(force.size()));
+  BodyNonlinearProfile profile;
+  profile.accepts = static_cast<int>(in.get_int());
+  profile.dry_carried = static_cast<int>(in.get_int());
+  profile.meshing = in.get_double();
+  profile.solve = in.get_double();
+  profile.carry = in.get_double();
+  const double evaluate_seconds = in.get_double();
+  const auto evaluate_calls = static_cast<int>(in.get_int());
+  geometry::PanelMesh original;
+  if (options_.body_exact) original = geometry::restore_mesh(in, "the level-4 wetted mesh");
+  const Eigen::MatrixXd g_now = in.get_matrix("the displaced G", 3, 1);
+  const Eigen::MatrixXd added_mass = in.get_matrix("A-infinity", 6, 6);
+  const Eigen::MatrixXd modes = in.get_matrix();
+  const Index n = modes.rows();
+  if (modes.cols() != 6) throw CheckpointError(fmt::format("{}: mode normals with {} columns, expected 6", in.what(), modes.cols()));
+  const Eigen::MatrixXd weights = in.get_matrix("the area-weighted modes", n, 6);
+  const Eigen::MatrixXd phi_inf = in.get_matrix("phi-infinity of the modes", n, 6);
+  const Eigen::VectorXd potential = in.get_matrix("the panel potential", n, 1);
+  const Eigen::VectorXd dphi_dt = in.get_matrix("the panel dphi/dt", n, 1);
+  const Eigen::VectorXd sigma = in.get_matrix("the panel source strengths", n, 1);
+  const Eigen::VectorXd known = in.get_matrix("the panel dphi/dt without the radiation impulsive part", n, 1);
+  const std::int64_t held = in.get_int();
+  if (held < 1 || held > 2) throw CheckpointError(fmt::format("{}: {} earlier accepted steps (1 or 2)", in.what(), held));
+  std::vector<Accepted> previous(static_cast<std::size_t>(held));
+  for (Accepted& a : previous) {
+    a.pose.rotation = in.get_matrix("a pose's rotation", 3, 3);
+    a.pose.translation = in.get_matrix("a pose's translation", 3, 1);
+    a.state.t = in.get_double();
+    a.state.displacement = in.get_matrix("an accepted displacement", 6, 1);
+    a.state.velocity = in.get_matrix("an accepted velocity", 6, 1);
+    a.g_now = in.get_matrix("an accepted G", 3, 1);
+    a.body_points = in.get_matrix();
+    const Index m = a.body_points.rows();
+    if (a.body_points.cols() != 3) {
+      throw CheckpointError(fmt::format("{}: body-fixed points with {} columns, expected 3", in.what(), a.body_points.cols()));
+    }
+    a.body_normals = in.get_matrix("body-fixed normals", m, 3);
+    a.phi = in.get_matrix("an accepted potential", m, 1);
+    if (options_.exact_rankine_carry) {
+      a.mesh = geometry::restore_mesh(in, "an accepted step's solved mesh");
+      if (a.mesh.panel_count() != m) {
+        throw CheckpointError(fmt::format("{}: an accepted step's solved mesh has {} panels for its {} points", in.what(),
+                                          a.mesh.panel_count(), m));
+      }
+      a.sigma = in.get_matrix("an accepted step's source strengths", m, 1);
+      a.convolution = in.get_matrix("an accepted step's convolution potential", m, 1);
+    }
+  }
+  if (previous.back().body_points.rows() != n) {
+    throw CheckpointError(fmt::format("{}: the last accepted step has {} points but {} mode normals", in.what(),
+                                      previous.back().body_points.rows(), n));
+  }
+  solver_.restore_state(in);
+  if (static_cast<std::size_t>(solver_.steps_taken()) != force.size() || solver_.panels().size() != n) {
+    throw CheckpointError(fmt::format("{}: the force model has {} accepted steps on {} panels but its solver {} on {}: the "
+                                      "checkpoint is damaged",
+                                      in.what(), force.size(), n, solver_.steps_taken(), solver_.panels().size()));
+  }
+  if (options_.body_exact) {
+    if (original.panel_count() != n) {
+      throw CheckpointError(fmt::format("{}: the level-4 wetted mesh has {} panels, its mapped mesh {}", in.what(),
+                                        original.panel_count(), n));
+    }
+    body_ = original_panels(original);
+  } else {
+    body_ = solver_.panels();
+  }
+  memory_force_ = std::move(force);
+  meshes_.clear();
+  for (Index k = 0; k < records.cols(); ++k) meshes_.push_back(record_from(records.col(k)));
+  profile_ = profile;
+  evaluate_seconds_ = evaluate_seconds;
+  evaluate_calls_ = evaluate_calls;
+  g_now_ = g_now;
+  added_mass_ = added_mass;
+  modes_ = modes;
+  weights_ = weights;
+  phi_inf_ = phi_inf;
+  previous_ = std::move(previous);
+  panel_.collocation = &body_.collocation;
+  panel_.normals = &body_.normals;
+  panel_.mesh = &body_.mesh;
+  panel_.potential = potential;
+  panel_.dphi_dt = dphi_dt;
+  panel_.sigma = sigma;
+  dphi_dt_known_ = known;
 }
 
 BodyNonlinearProfile BodyNonlinearForceModel::profile() const {

@@ -9,8 +9,8 @@ namespace seakeep::forces {
 
 namespace {
 [[noreturn]] void no_checkpoint(Level level) {
-  throw ParameterError(fmt::format("checkpoints: the level {} ({}) force model does not save its state; checkpoint "
-                                   "and restart support levels 1 (linear) and 2 (froude_krylov)",
+  throw ParameterError(fmt::format("checkpoints: this level {} ({}) force model does not save its state (the built-in "
+                                   "models of all four levels do); run it without checkpoint and restart",
                                    static_cast<int>(level), to_string(level)));
 }
 }  // namespace

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include <seakeep/core/error.hpp>
+#include <seakeep/core/state_archive.hpp>
 
 namespace seakeep::geometry {
 
@@ -181,6 +182,69 @@ void merge_coincident_vertices(PanelMesh& mesh, double tolerance) {
 double total_area(const PanelMesh& mesh) {
   const double a = mesh.areas.sum();
   return mesh.symmetry == Symmetry::port_starboard ? 2.0 * a : a;
+}
+
+void save_mesh(StateWriter& out, const PanelMesh& mesh) {
+  out.section("geometry.panel_mesh");
+  out.put(mesh.vertices);
+  out.put(Eigen::MatrixXd(mesh.panels.cast<double>()));  // indices < 2^31: exact in a double
+  out.put(mesh.centroids);
+  out.put(mesh.normals);
+  out.put(mesh.areas);
+  out.put(static_cast<std::int64_t>(mesh.symmetry));
+  Eigen::MatrixXd segments(3, static_cast<Index>(mesh.waterline.size()));
+  for (std::size_t s = 0; s < mesh.waterline.size(); ++s) {
+    const WaterlineSegment& w = mesh.waterline[s];
+    segments.col(static_cast<Index>(s)) << w.vertex_a, w.vertex_b, w.panel;
+  }
+  out.put(segments);
+  out.put(std::string_view(mesh.source));
+}
+
+PanelMesh restore_mesh(StateReader& in, std::string_view what) {
+  in.section("geometry.panel_mesh");
+  PanelMesh mesh;
+  const auto refuse = [&](const std::string& why) {
+    throw CheckpointError(fmt::format("{}: {}: {}", in.what(), what, why));
+  };
+  const Eigen::MatrixXd vertices = in.get_matrix();
+  if (vertices.cols() != 3) refuse(fmt::format("vertices with {} columns, expected 3", vertices.cols()));
+  const Index nv = vertices.rows();
+  const Eigen::MatrixXd panels = in.get_matrix();
+  if (panels.cols() != 4) refuse(fmt::format("panels with {} columns, expected 4", panels.cols()));
+  const Index np = panels.rows();
+  for (Index p = 0; p < np; ++p) {
+    for (int c = 0; c < 4; ++c) {
+      const double v = panels(p, c);
+      const bool triangle_end = c == 3 && v == -1.0;
+      if (!triangle_end && !(v >= 0.0 && v < static_cast<double>(nv) && v == std::floor(v))) {
+        refuse(fmt::format("panel {} corner {} is vertex {}, not one of the {} vertices", p, c, v, nv));
+      }
+    }
+  }
+  mesh.vertices = vertices;
+  mesh.panels = panels.cast<int>();
+  mesh.centroids = in.get_matrix("the panel centroids", np, 3);
+  mesh.normals = in.get_matrix("the panel normals", np, 3);
+  mesh.areas = in.get_matrix("the panel areas", np, 1);
+  const std::int64_t symmetry = in.get_int();
+  if (symmetry != static_cast<std::int64_t>(Symmetry::none) && symmetry != static_cast<std::int64_t>(Symmetry::port_starboard)) {
+    refuse(fmt::format("symmetry {} is neither 0 (none) nor 1 (port-starboard)", symmetry));
+  }
+  mesh.symmetry = static_cast<Symmetry>(symmetry);
+  const Eigen::MatrixXd segments = in.get_matrix();
+  if (segments.rows() != 3 && segments.cols() > 0) refuse(fmt::format("waterline with {} rows, expected 3", segments.rows()));
+  mesh.waterline.resize(static_cast<std::size_t>(segments.cols()));
+  for (Index s = 0; s < segments.cols(); ++s) {
+    const double a = segments(0, s), b = segments(1, s), p = segments(2, s);
+    if (!(a >= 0.0 && a < static_cast<double>(nv) && b >= 0.0 && b < static_cast<double>(nv) && p >= -1.0 &&
+          p < static_cast<double>(np))) {
+      refuse(fmt::format("waterline segment {} ({}, {}, panel {}) outside the {} vertices and {} panels", s, a, b, p, nv, np));
+    }
+    mesh.waterline[static_cast<std::size_t>(s)] = {static_cast<int>(a), static_cast<int>(b), static_cast<int>(p)};
+  }
+  mesh.source = in.get_string();
+  return mesh;
 }
 
 }  // namespace seakeep::geometry

@@ -295,9 +295,10 @@ SimulationResult simulate(const SimulationSetup& setup, const SampleCallback& on
   const bool checkpoints = control.checkpoint_every > 0 || control.resume != nullptr;
   SEAKEEP_VERIFY(control.checkpoint_every >= 0, "simulation: checkpoint every {} steps: give N ≥ 1 (0: none)",
                  control.checkpoint_every);
+  // Every built-in level saves its state; the check stays for a force model that does not.
   SEAKEEP_VERIFY(!checkpoints || p.model->supports_checkpoint(),
-                 "simulation: checkpoint and restart support levels 1 (linear) and 2 (froude_krylov), not level {} "
-                 "({})",
+                 "simulation: the force model of level {} ({}) does not save its state: checkpoint and restart are "
+                 "not available for it",
                  static_cast<int>(setup.level), forces::to_string(setup.level));
   const bool small = setup.level == forces::Level::linear;
   RigidBodySystem system(*p.model, p.info.mass_properties, setup.free_dofs, small);

@@ -2,11 +2,14 @@
 // TransientSolver::save_state / restore_state: a solver restored at step M into a fresh solver on the
 // same mesh continues bit for bit as the original, for the blocked memory sum (double and single
 // storage, M inside a block), the plain sum (block size 1) and at forward speed; a state of another
-// mesh or Δt is refused.
+// mesh or Δt is refused. BodyNonlinearSolver (levels 3–4) likewise over surfaces re-panelised at
+// every step, at zero and forward speed and with the adaptive near-pair rule; other options are refused.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
 
+#include <seakeep/bem/body_nonlinear_solver.hpp>
 #include <seakeep/bem/transient_solver.hpp>
 #include <seakeep/core/state_archive.hpp>
 #include <seakeep/geometry/hulls.hpp>
@@ -97,4 +100,94 @@ TEST_CASE("TransientSolver checkpoint: a state of another mesh or time step is r
     StateReader r(w.bytes(), "test");
     CHECK_THROWS_AS(slower.restore_state(r), CheckpointError);
   }
+}
+
+namespace {
+
+bool same_step(const bem::StepPotential& p, const bem::StepPotential& q) {
+  return same(p.memory, q.memory) && same(p.impulsive, q.impulsive) && same(p.sigma, q.sigma) &&
+         same(p.gradient_x, q.gradient_x);
+}
+
+/// Level 3: the hull re-panelised below z = 0 at a heave and pitch that change every step (so every
+/// past surface has its own geometry), random normal velocities; saved before step `save_at`,
+/// restored into a fresh solver; returns the number of later steps that differ (0 expected).
+int level3_mismatches(const bem::BodyNonlinearOptions& options, int save_at) {
+  const geometry::WigleyHull hull;
+  std::vector<geometry::PanelMesh> meshes;
+  for (int m = 0; m < options.steps; ++m) {
+    Vec6 xi = Vec6::Zero();
+    xi[2] = 0.4 * std::sin(0.5 * m);
+    xi[4] = 0.01 * std::cos(0.4 * m);
+    meshes.push_back(geometry::panelise_below(hull, geometry::calm_water(), Pose::from_displacements(xi), {6, 3}));
+  }
+  bem::BodyNonlinearSolver original(options);
+  std::mt19937 gen(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<Eigen::VectorXd> vn;
+  std::string state;
+  std::vector<bem::StepPotential> reference;
+  for (int m = 0; m < options.steps; ++m) {
+    if (m == save_at) {
+      StateWriter w;
+      original.save_state(w);
+      state = w.bytes();
+    }
+    original.set_surface(meshes[static_cast<std::size_t>(m)]);
+    Eigen::VectorXd v(original.panels().size());
+    for (Index i = 0; i < v.size(); ++i) v[i] = normal(gen);
+    vn.push_back(v);
+    reference.push_back(original.step(v));
+  }
+  bem::BodyNonlinearSolver restored(options);
+  StateReader r(state, "test");
+  restored.restore_state(r);
+  CHECK(r.at_end());
+  CHECK(restored.steps_taken() == save_at);
+  CHECK(restored.kernel_evaluations() <= original.kernel_evaluations());
+  int bad = 0;
+  for (int m = save_at; m < options.steps; ++m) {
+    restored.set_surface(meshes[static_cast<std::size_t>(m)]);
+    if (!same_step(restored.step(vn[static_cast<std::size_t>(m)]), reference[static_cast<std::size_t>(m)])) ++bad;
+  }
+  CHECK(restored.kernel_evaluations() == original.kernel_evaluations());
+  return bad;
+}
+
+}  // namespace
+
+TEST_CASE("BodyNonlinearSolver checkpoint: restored at a step, it continues bit for bit over re-panelised surfaces",
+          "[bem][checkpoint][level3]") {
+  bem::BodyNonlinearOptions o;
+  o.dt = 0.4;
+  o.steps = 12;
+  CHECK(level3_mismatches(o, 5) == 0);
+  CHECK(level3_mismatches(o, 1) == 0);
+  o.speed = 3.0;  // the past waterline segments of the line integral
+  CHECK(level3_mismatches(o, 7) == 0);
+  o.near_adaptive = true;  // the past panels' corners and radii
+  CHECK(level3_mismatches(o, 4) == 0);
+}
+
+TEST_CASE("BodyNonlinearSolver checkpoint: a state of other options is refused, naming the option", "[bem][checkpoint][level3]") {
+  bem::BodyNonlinearOptions o;
+  o.dt = 0.4;
+  o.steps = 10;
+  bem::BodyNonlinearSolver solver(o);
+  solver.set_surface(geometry::panelise_wetted(geometry::WigleyHull(), {6, 3}));
+  (void)solver.step(Eigen::VectorXd::Ones(solver.panels().size()));
+  StateWriter w;
+  solver.save_state(w);
+  bem::BodyNonlinearOptions shorter = o;
+  shorter.memory_length = 2.0;
+  bem::BodyNonlinearSolver other(shorter);
+  StateReader r(w.bytes(), "test");
+  CHECK_THROWS_AS(other.restore_state(r), CheckpointError);
+  StateReader r2(w.bytes(), "test");
+  CHECK_THROWS_WITH(other.restore_state(r2), Catch::Contains("memory length"));
+  bem::BodyNonlinearOptions longer = o;
+  longer.steps = 11;
+  bem::BodyNonlinearSolver other_length(longer);
+  StateReader r3(w.bytes(), "test");
+  CHECK_THROWS_WITH(other_length.restore_state(r3), Catch::Contains("run length"));
 }

@@ -3,10 +3,12 @@
 // stopped at a step drawn at random and resumed writes the same timeseries.csv, byte for byte, and
 // the same summary.json (but its wall time) as the uninterrupted run; SIGINT to the executable
 // writes a checkpoint and exits 130, and the resumed run again equals the uninterrupted one; a
-// checkpoint of another case is refused, and level 3 refuses --checkpoint-every.
+// checkpoint of another case or level is refused; levels 3 and 4 resume to the same bytes as well.
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -100,7 +102,54 @@ TEST_CASE("seakeep run: stopped at a random step and resumed, the outputs equal 
   }
 }
 
-TEST_CASE("seakeep run --resume: a checkpoint of another case, or none, is refused, and level 3 refuses checkpoints",
+TEST_CASE("seakeep run at levels 3 and 4: stopped at a random step and resumed, the outputs equal the uninterrupted run's",
+          "[cli][checkpoint][level3]") {
+  const fs::path root = fresh_dir("random_level3");
+  for (const int level : {3, 4}) {
+    // 30 steps of 0.3 s on 6 × 2 panels a side (the harmonic summary over the whole run).
+    const fs::path case_file = write_case(root, case_text(level, 9.0));
+    const std::vector<std::string> overrides{"time.dt=0.3", "output.transient=0", "hull.panels_length=6",
+                                             "hull.panels_girth=2"};
+    std::ostringstream log;
+    const fs::path full = root / ("full" + std::to_string(level));
+    cli::RunArgs whole = args_for(case_file, full);
+    whole.overrides = overrides;
+    whole.vtk_every = 7;
+    REQUIRE(cli::run_case(whole, log) == 0);
+
+    std::mt19937 draw(static_cast<unsigned>(1214 + level));
+    const int stop = std::uniform_int_distribution<int>(2, 28)(draw);
+    INFO("level " << level << ", stopped after step " << stop);
+    const fs::path part = root / ("part" + std::to_string(level));
+    cli::RunArgs first = args_for(case_file, part);
+    first.overrides = overrides;
+    first.vtk_every = 7;
+    first.checkpoint_every = 4;
+    first.stop_after = stop;
+    REQUIRE(cli::run_case(first, log) == cli::exit_interrupted);
+    REQUIRE(fs::exists(cli::checkpoint_path(part.string())));
+    CHECK_FALSE(fs::exists(part / "summary.json"));
+
+    cli::RunArgs second = args_for(case_file, part);
+    second.overrides = overrides;
+    second.vtk_every = 7;
+    second.resume = true;
+    REQUIRE(cli::run_case(second, log) == 0);
+    CHECK(read_text(part / "timeseries.csv") == read_text(full / "timeseries.csv"));
+    // The summary (the bounds of every step's re-panelised mesh included) but the process's times.
+    const std::regex times("\"(wall_time_s|peak_memory_mib|[a-z]+_s)\": [^,}]*[,}]");
+    CHECK(std::regex_replace(read_text(part / "summary.json"), times, "") ==
+          std::regex_replace(read_text(full / "summary.json"), times, ""));
+    // The VTK files written after the resume are the uninterrupted run's, byte for byte.
+    CHECK(read_text(part / "run.pvd") == read_text(full / "run.pvd"));
+    const std::string last = "vtk/hull_000028.vtp";
+    REQUIRE(fs::exists(full / last));
+    CHECK(read_text(part / last) == read_text(full / last));
+    CHECK_FALSE(fs::exists(cli::checkpoint_path(part.string())));
+  }
+}
+
+TEST_CASE("seakeep run --resume: a checkpoint of another case or level, or none, is refused",
           "[cli][checkpoint]") {
   const fs::path root = fresh_dir("refuse");
   const fs::path case_file = write_case(root, case_text(1, 6.0));
@@ -128,10 +177,36 @@ TEST_CASE("seakeep run --resume: a checkpoint of another case, or none, is refus
   damaged.resume = true;
   CHECK_THROWS_WITH(cli::run_case(damaged, log), Catch::Contains("truncated"));
 
-  const fs::path level3 = write_case(root, case_text(3, 6.0));
+  // A level-3 checkpoint is refused at level 4 (another --set value), and at level 3 by another
+  // seakeep's format.
+  const fs::path level3 = write_case(root, case_text(3, 3.0));
   cli::RunArgs l3 = args_for(level3, root / "l3");
-  l3.checkpoint_every = 2;
-  CHECK_THROWS_WITH(cli::run_case(l3, log), Catch::Contains("levels 1 and 2"));
+  l3.overrides = {"time.dt=0.3", "output.transient=0"};
+  l3.stop_after = 4;
+  REQUIRE(cli::run_case(l3, log) == cli::exit_interrupted);
+  cli::RunArgs l4 = l3;
+  l4.stop_after = 0;
+  l4.resume = true;
+  l4.overrides.push_back("level=4");
+  CHECK_THROWS_WITH(cli::run_case(l4, log), Catch::Contains("--set values") && Catch::Contains("without --resume"));
+  const std::string ckpt = cli::checkpoint_path((root / "l3").string());
+  std::string older = read_file_bytes(ckpt);
+  // The format number, an integer (tag 'I', 8 bytes) right after the "seakeep checkpoint" string.
+  const std::string magic = "seakeep checkpoint";
+  const auto at = older.find(magic);
+  REQUIRE(at != std::string::npos);
+  REQUIRE(older.at(at + magic.size()) == 'I');
+  const std::size_t format_at = at + magic.size() + 1;
+  std::int64_t format = 0;
+  std::memcpy(&format, older.data() + format_at, sizeof format);
+  CHECK(format == 2);
+  format = 1;
+  std::memcpy(older.data() + format_at, &format, sizeof format);
+  write_file_atomically(ckpt, older);
+  cli::RunArgs l3_resume = l3;
+  l3_resume.stop_after = 0;
+  l3_resume.resume = true;
+  CHECK_THROWS_WITH(cli::run_case(l3_resume, log), Catch::Contains("checkpoint format 1, this seakeep reads format 2"));
 }
 
 TEST_CASE("seakeep run: Ctrl-C (SIGINT) or SIGTERM writes a checkpoint and exits 130 or 143, and --resume completes the run",

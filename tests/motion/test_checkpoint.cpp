@@ -2,7 +2,8 @@
 // Checkpoint and restart through motion::simulate (RunControl): a run stopped at a step drawn at
 // random, then resumed from its checkpoint, gives every sample after the stop bit for bit as the
 // uninterrupted run, at levels 1 and 2, in a regular and an irregular sea, at zero and forward
-// speed; a state of another setup is refused; level 3 refuses checkpoints naming the levels.
+// speed, and at levels 3 and 4 (re-panelised hull, past surfaces, φ carried to body-fixed points);
+// a state of another setup or level is refused.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -87,6 +88,18 @@ double interrupted_difference(const motion::SimulationSetup& setup, int stop) {
       ++mismatches;
     }
   }
+  // Levels 3–4: the wetted-mesh records of every accepted step, the resumed run's included.
+  CHECK(tail.wetted_meshes.size() == full.wetted_meshes.size());
+  for (std::size_t k = 0; k < std::min(tail.wetted_meshes.size(), full.wetted_meshes.size()); ++k) {
+    const forces::WettedMeshRecord& a = tail.wetted_meshes[k];
+    const forces::WettedMeshRecord& b = full.wetted_meshes[k];
+    if (a.t != b.t || a.panels != b.panels || a.volume != b.volume || a.min_area != b.min_area ||
+        a.mapping_max_turn_deg != b.mapping_max_turn_deg || a.elevation_max != b.elevation_max) {
+      ++mismatches;
+    }
+  }
+  CHECK(tail.level3_profile.accepts == full.level3_profile.accepts);
+  CHECK(tail.level3_profile.kernel_evaluations == full.level3_profile.kernel_evaluations);
   INFO("stopped at step " << stop << ", largest difference " << worst);
   CHECK(mismatches == 0);
   // The head's samples are those of the full run too.
@@ -145,10 +158,66 @@ TEST_CASE("checkpoint: periodic checkpoints carry the step, and a state of anoth
   CHECK_THROWS_WITH(motion::simulate(setup, {}, resume), Catch::Contains("truncated"));
 }
 
-TEST_CASE("checkpoint: level 3 refuses checkpoints, naming the levels that support them", "[motion][checkpoint]") {
-  motion::SimulationSetup s = small_setup(forces::Level::body_nonlinear, false, 0.0);
-  s.duration = 1.0;
+/// Levels 3–4 on a coarser mesh (6 × 2 panels a side): 20 steps of 0.25 s in the head wave (the
+/// motions grow from rest, so the re-panelised meshes differ from step to step).
+motion::SimulationSetup level3_setup(forces::Level level, double speed) {
+  motion::SimulationSetup s = small_setup(level, false, speed);
+  s.wetted_mesh = {6, 2};
+  s.fk_mesh = {6, 4};
+  s.duration = 5.0;
+  return s;
+}
+
+TEST_CASE("checkpoint: a level-3 or level-4 run stopped at a random step and resumed equals the uninterrupted run bit for bit",
+          "[motion][checkpoint][level3]") {
+  std::mt19937 draw(20261214);
+  std::uniform_int_distribution<int> step(2, 18);
+  SECTION("level 3 (body nonlinear)") {
+    const motion::SimulationSetup s = level3_setup(forces::Level::body_nonlinear, 0.0);
+    CHECK(interrupted_difference(s, step(draw)) == 0.0);
+    CHECK(interrupted_difference(s, 1) == 0.0);  // one earlier step in the backward difference
+  }
+  SECTION("level 4 (body exact)") {
+    CHECK(interrupted_difference(level3_setup(forces::Level::body_exact, 0.0), step(draw)) == 0.0);
+  }
+  SECTION("level 3 at forward speed (waterline segments of the past surfaces)") {
+    CHECK(interrupted_difference(level3_setup(forces::Level::body_nonlinear, 3.0), step(draw)) == 0.0);
+  }
+}
+
+TEST_CASE("checkpoint: a level-3 state is refused at another level and another level's at level 3", "[motion][checkpoint][level3]") {
+  const motion::SimulationSetup s3 = level3_setup(forces::Level::body_nonlinear, 0.0);
+  std::string state3;
   motion::RunControl c;
-  c.checkpoint_every = 2;
-  CHECK_THROWS_WITH(motion::simulate(s, {}, c), Catch::Contains("levels 1 (linear) and 2 (froude_krylov)"));
+  c.checkpoint_every = 10;
+  c.on_checkpoint = [&](int, double, const std::string& s) { state3 = s; };
+  (void)motion::simulate(s3, {}, c);
+  REQUIRE_FALSE(state3.empty());
+
+  motion::RunControl resume;
+  resume.resume = &state3;
+  for (const auto other : {forces::Level::body_exact, forces::Level::linear}) {
+    INFO("resumed at level " << static_cast<int>(other));
+    motion::SimulationSetup s = s3;
+    s.level = other;
+    CHECK_THROWS_AS(motion::simulate(s, {}, resume), CheckpointError);
+    CHECK_THROWS_WITH(motion::simulate(s, {}, resume), Catch::Contains("level"));
+  }
+  // A level-1 state at level 3.
+  motion::SimulationSetup s1 = s3;
+  s1.level = forces::Level::linear;
+  std::string state1;
+  c.on_checkpoint = [&](int, double, const std::string& s) { state1 = s; };
+  (void)motion::simulate(s1, {}, c);
+  resume.resume = &state1;
+  CHECK_THROWS_WITH(motion::simulate(s3, {}, resume), Catch::Contains("level"));
+  // Another run length: the level-3 solver's history is sized for the run.
+  motion::SimulationSetup longer = s3;
+  longer.duration = 6.0;
+  resume.resume = &state3;
+  CHECK_THROWS_AS(motion::simulate(longer, {}, resume), CheckpointError);
+  // A truncated level-3 state.
+  const std::string cut = state3.substr(0, state3.size() - 100);
+  resume.resume = &cut;
+  CHECK_THROWS_WITH(motion::simulate(s3, {}, resume), Catch::Contains("truncated"));
 }

@@ -127,6 +127,15 @@ class BodyNonlinearSolver {
   /// Reciprocal condition estimate of the current Rankine matrix.
   [[nodiscard]] double rcond() const noexcept { return rankine_.rcond; }
 
+  /// Checkpoint: everything the next steps read: the past surfaces (geometry and strengths), the
+  /// current wetted mesh, the last convolution potential and the counters. The Rankine factorisation
+  /// is not saved: restore_state() rebuilds it from the mesh by set_surface(), the same deterministic
+  /// assembly, so the steps that follow are bit for bit those of the solver that saved it.
+  void save_state(StateWriter& out) const;
+  /// Restores save_state()'s state into a solver built with the same options (CheckpointError naming
+  /// the option or shape that differs).
+  void restore_state(StateReader& in);
+
  private:
   BodyNonlinearOptions options_;
   BemPanels panels_;

@@ -176,6 +176,15 @@ class BodyNonlinearForceModel final : public ForceModel {
   void accept(const BodyState& state) override;
   void set_accepted_acceleration(const Vec6& acceleration) override;
   [[nodiscard]] const PanelPotential* panel_potential() const noexcept override { return &panel_; }
+  [[nodiscard]] bool supports_checkpoint() const noexcept override { return true; }
+  /// Checkpoint: the memory forces and mesh records of the accepted steps, the last accepted step's
+  /// meshes (wetted and solved), modes, φ∞ and A∞, the last two accepted steps' poses, states, φ,
+  /// meshes, σ and convolution parts (which the backward difference of ∂φ/∂t carries to the next
+  /// step's body-fixed points), the panel values, and the solver's past surfaces. The Rankine
+  /// factorisation is rebuilt from the saved mesh; the constructor rebuilds the rest.
+  void save_state(StateWriter& out) const override;
+  /// Restores save_state()'s state into a model built from the same options (ForceModel::restore_state).
+  void restore_state(StateReader& in) override;
 
   /// Hydrostatics of the mean wetted mesh.
   [[nodiscard]] const geometry::Hydrostatics& mean_hydrostatics() const noexcept { return hydrostatics_; }

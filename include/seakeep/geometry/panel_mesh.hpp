@@ -2,9 +2,15 @@
 #pragma once
 /// Flat-panel surface meshes: the plain data that every layer above geometry consumes.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <seakeep/core/types.hpp>
+
+namespace seakeep {
+class StateWriter;
+class StateReader;
+}  // namespace seakeep
 
 namespace seakeep::geometry {
 
@@ -79,5 +85,11 @@ void merge_coincident_vertices(PanelMesh& mesh, double tolerance);
 
 /// Total area [m²].
 double total_area(const PanelMesh& mesh);
+
+/// Checkpoint: the mesh bit for bit (vertices, panels, their centroids, normals and areas, symmetry,
+/// waterline segments, source) into a section of `out`.
+void save_mesh(StateWriter& out, const PanelMesh& mesh);
+/// Reads save_mesh()'s mesh back (CheckpointError naming `what` when the shapes or indices do not fit).
+PanelMesh restore_mesh(StateReader& in, std::string_view what);
 
 }  // namespace seakeep::geometry

@@ -141,10 +141,10 @@ struct SimulationResult {
 /// Called once per sample as the run goes (write results as they come); may be empty.
 using SampleCallback = std::function<void(const TimeSample&)>;
 
-/// Checkpoint and restart, and a stop on request (e.g. Ctrl-C), for simulate(). Supported at
-/// levels 1–2 (forces::ForceModel::supports_checkpoint()); at other levels checkpoint_every > 0 or
-/// resume throws ParameterError naming the levels that support it, and a stop request ends the run
-/// without a checkpoint.
+/// Checkpoint and restart, and a stop on request (e.g. Ctrl-C), for simulate(). Supported at all
+/// four levels (forces::ForceModel::supports_checkpoint()); for a force model without it,
+/// checkpoint_every > 0 or resume throws ParameterError naming its level, and a stop request ends
+/// the run without a checkpoint.
 struct RunControl {
   /// Save the state after every N-th step (0: never), N ≥ 1.
   int checkpoint_every = 0;
