@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Builds the libFuzzer parser targets (tests/fuzz, SEAKEEP_FUZZ=ON, clang, ASan + UBSan) in
-# build-fuzz/ (or $SEAKEEP_FUZZ_BUILD) and fuzzes each for SEAKEEP_FUZZ_SECONDS (default 60) from a seed corpus of the real
-# files (data/, examples/cases/, tests/data/, tests/fuzz/seeds/) and the inputs of past findings
+# build-fuzz/ (or $SEAKEEP_FUZZ_BUILD, below) and fuzzes each for SEAKEEP_FUZZ_SECONDS (default 60)
+# from a seed corpus of the real files (data/, examples/cases/, tests/data/, tests/fuzz/seeds/) and the inputs of past findings
 # (tests/fuzz/regressions/<target>/, run first as part of the corpus). Targets run SEAKEEP_FUZZ_JOBS at a
 # time (default 2, the CI machine's cores). Any crash, hang (> SEAKEEP_FUZZ_TIMEOUT = 10 s per input), leak, sanitizer
-# report or contract violation fails the script; the reproducer is left in build-fuzz/findings/.
+# report or contract violation fails the script; the reproducer is left in the build's findings/.
 # Usage: scripts/ci_fuzz.sh [target...]   (default: all six)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -60,7 +60,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 # Every target first replays its seed corpus and the past findings (tests/fuzz/regressions/): a
 # failure there fails CI. The exploration that follows is a random search: what it finds in CI is
-# reported loudly, saved under build-fuzz/findings/ (add it to tests/fuzz/regressions/ with the fix),
+# reported loudly, saved under $build/findings/ (add it to tests/fuzz/regressions/ with the fix),
 # and fails CI only with SEAKEEP_FUZZ_STRICT=1, so that a new finding does not block unrelated work.
 strict=${SEAKEEP_FUZZ_STRICT:-0}
 run_one() {

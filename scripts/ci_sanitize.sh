@@ -6,15 +6,15 @@
 # (it only warns by default), ASan aborts, LeakSanitizer checks every process at exit.
 #
 # In CI (the default) every layer and the command line are built instrumented and every Catch2 test
-# case runs except those tagged [heavy] (SEAKEEP_TEST_SPEC="~[heavy]": the 48 cases of bem, forces,
-# motion, cli and validation that take over 1.5 s each in release, 10-20 times that instrumented; the
-# lighter cases run the same code paths on smaller meshes and shorter records). Left out of CI: the
+# case runs except the hidden ones and those tagged [heavy] (SEAKEEP_TEST_SPEC="~[heavy]~[.]": the
+# cases of bem, forces, motion, cli and validation that take over 1.5 s each in release, 7-22 times that
+# instrumented; the lighter cases run the same code paths on smaller meshes and shorter records). Left out of CI: the
 # [heavy] cases, the example smoke tests, the packaging tests (a fresh CMake build of the project)
 # and the Python script tests. The same build directory also holds the libFuzzer targets
 # (SEAKEEP_FUZZ=ON adds coverage instrumentation), so that scripts/ci_fuzz.sh can reuse its libraries
 # (SEAKEEP_FUZZ_BUILD=build-asan) instead of compiling them a second time.
 # SEAKEEP_SANITIZE_ALL=1 registers every test case and builds the examples too (a longer, off-CI check;
-# docs/robustness.md has its measured cost). Extra arguments go to ctest.
+# docs/robustness.md has its estimated cost). Extra arguments go to ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

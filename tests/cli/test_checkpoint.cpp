@@ -103,7 +103,7 @@ TEST_CASE("seakeep run: stopped at a random step and resumed, the outputs equal 
 }
 
 TEST_CASE("seakeep run at levels 3 and 4: stopped at a random step and resumed, the outputs equal the uninterrupted run's",
-          "[cli][checkpoint][level3]") {
+          "[cli][checkpoint][level3][heavy]") {
   const fs::path root = fresh_dir("random_level3");
   for (const int level : {3, 4}) {
     // 30 steps of 0.3 s on 6 × 2 panels a side (the harmonic summary over the whole run).

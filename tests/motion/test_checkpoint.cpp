@@ -169,7 +169,7 @@ motion::SimulationSetup level3_setup(forces::Level level, double speed) {
 }
 
 TEST_CASE("checkpoint: a level-3 or level-4 run stopped at a random step and resumed equals the uninterrupted run bit for bit",
-          "[motion][checkpoint][level3]") {
+          "[motion][checkpoint][level3][heavy]") {
   std::mt19937 draw(20261214);
   std::uniform_int_distribution<int> step(2, 18);
   SECTION("level 3 (body nonlinear)") {
