@@ -181,6 +181,19 @@ int run_hydrostatics(const HydrostaticsArgs& args, std::ostream& out) {
   return 0;
 }
 
+// Output files named on the command line get their folder made first, as `run --out` does
+// (`seakeep mesh wigley --vtk out/wigley.vtk` in a fresh checkout); a folder that cannot be made is
+// an error naming it and the option.
+namespace {
+void make_parent_folder(const std::string& file, const char* option) {
+  const fs::path parent = fs::path(file).parent_path();
+  if (parent.empty()) return;
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw Error(fmt::format("{} {}: cannot create the folder {}: {}", option, file, parent.string(), ec.message()));
+}
+}  // namespace
+
 int run_mesh(const MeshArgs& args, std::ostream& out) {
   HullInput input = parse_hull(args.hull, data_directory());
   PanelMesh mesh;
@@ -191,6 +204,7 @@ int run_mesh(const MeshArgs& args, std::ostream& out) {
     mesh = args.to_deck ? panelise_to_deck(*input.surface, opts) : panelise_wetted(*input.surface, opts);
   }
   SEAKEEP_VERIFY(!args.vtk.empty(), "seakeep mesh: --vtk FILE is required");
+  make_parent_folder(args.vtk, "--vtk");
   write_vtk(args.vtk, mesh, {{"area", mesh.areas}}, {{"normal", mesh.normals}});
   fmt::print(out, "wrote {} ({} panels, {} vertices, {} triangles) to {}\n", mesh.source, mesh.panel_count(),
              mesh.vertex_count(), [&] {
@@ -276,6 +290,7 @@ int run_radiation(const RadiationArgs& args, std::ostream& out) {
     w.damping = fc.damping;
     w.added_mass_zero = bem::zero_frequency_added_mass(irf);
     w.added_mass_infinite = irf.added_mass_infinite;
+    make_parent_folder(args.wamit + ".1", "--wamit");
     io::write_wamit_1(args.wamit + ".1", w, {args.rho, args.g, args.wamit_length});
   }
   return 0;
@@ -362,6 +377,7 @@ int run_excitation(const ExcitationArgs& args, std::ostream& out) {
     w.omega = omega;
     w.heading_deg = {args.heading};
     w.force.emplace_back(x.total.begin(), x.total.end());
+    make_parent_folder(args.wamit + ".3", "--wamit");
     io::write_wamit_3(args.wamit + ".3", w, {args.rho, args.g, args.wamit_length});
   }
   return 0;

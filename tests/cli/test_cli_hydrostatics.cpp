@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <limits>
 #include <tuple>
+#include <unistd.h>
 #include <map>
 #include <string>
 
@@ -250,4 +251,25 @@ TEST_CASE("radiation --speed: the Neumann-Kelvin m-terms on top of the velocity 
     // At speed the coupling is there (zero at U = 0 for this hull).
     CHECK(std::abs(c.first) > 1e-3 * std::abs(h.first) * 50.0);
   }
+}
+
+TEST_CASE("mesh --vtk makes the file's folder, and names a folder it cannot make", "[cli]") {
+  const auto dir = std::filesystem::temp_directory_path() / ("seakeep_cli_mesh_folder_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  MeshArgs args;
+  args.hull = "wigley";
+  args.panels = 200;
+  args.vtk = (dir / "new" / "sub" / "wigley.vtk").string();
+  std::ostringstream out;
+  REQUIRE(run_mesh(args, out) == 0);
+  std::ifstream in(args.vtk);
+  std::string first;
+  std::getline(in, first);
+  CHECK_THAT(first, Catch::StartsWith("# vtk DataFile"));
+  // A plain file where the folder should be: the error names the option, the file and the folder.
+  std::ofstream(dir / "plain") << "not a folder\n";
+  args.vtk = (dir / "plain" / "wigley.vtk").string();
+  CHECK_THROWS_WITH(run_mesh(args, out), Catch::Contains("--vtk") && Catch::Contains("cannot create the folder") &&
+                                             Catch::Contains((dir / "plain").string()));
+  std::filesystem::remove_all(dir);
 }
