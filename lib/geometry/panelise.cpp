@@ -216,6 +216,68 @@ double aspect_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, 
   return small > 0.0 ? std::max(lu, lv) / small : std::numeric_limits<double>::infinity();
 }
 
+/// One panel of the strip between two stations A and B, from the keel up: a quadrilateral
+/// (A_i, A_i+1, B_j+1, B_j), or a triangle that advances one station only.
+struct ZipStep {
+  enum Kind { quad, advance_a, advance_b } kind;
+  int i, j;  // the lower nodes on A and B
+};
+
+/// Greedy zip of A_i0..A_i1 with B_j0..B_j1 by the girth parameter normalised over that range:
+/// quadrilaterals where the nodes match, a triangle where one station is ahead.
+void zip_greedy(int i0, int i1, int j0, int j1, std::vector<ZipStep>* steps) {
+  const int na = i1 - i0;
+  const int nb = j1 - j0;
+  auto ta = [&](int i) { return na > 0 ? static_cast<double>(i - i0) / na : 0.0; };
+  auto tb = [&](int j) { return nb > 0 ? static_cast<double>(j - j0) / nb : 0.0; };
+  int i = i0;
+  int j = j0;
+  while (i < i1 || j < j1) {
+    const bool can_a = i < i1;
+    const bool can_b = j < j1;
+    const double m_quad = can_a && can_b ? std::abs(ta(i + 1) - tb(j + 1)) : 1e300;
+    const double m_a = can_a ? std::abs(ta(i + 1) - tb(j)) : 1e300;
+    const double m_b = can_b ? std::abs(ta(i) - tb(j + 1)) : 1e300;
+    if (m_quad <= m_a && m_quad <= m_b) {
+      steps->push_back({ZipStep::quad, i, j});
+      ++i;
+      ++j;
+    } else if (m_a <= m_b) {
+      steps->push_back({ZipStep::advance_a, i, j});
+      ++i;
+    } else {
+      steps->push_back({ZipStep::advance_b, i, j});
+      ++j;
+    }
+  }
+}
+
+/// The panels of the strip between stations of na and nb girth intervals. Equal counts give
+/// quadrilaterals only. Where they differ, the |na − nb| triangles go to the interior of the girth:
+/// the top (waterline) row is a quadrilateral at both stations, so that no triangle has two corners
+/// on the waterline (its collocation point would lie only a third of its height below the surface,
+/// where the memory part of the transient Green function between source and field points both near
+/// z = 0 oscillates faster than the time step resolves), and so is the keel row when the smaller
+/// count allows it (a triangle there can lie flat on the centre plane next to a stem). A collapsed
+/// station (one node) gets a fan of triangles.
+std::vector<ZipStep> zip_strip(int na, int nb) {
+  std::vector<ZipStep> steps;
+  const int lo = std::min(na, nb);
+  if (na == nb || lo == 0) {
+    zip_greedy(0, na, 0, nb, &steps);
+    return steps;
+  }
+  if (lo == 1) {  // the triangles below a waterline quadrilateral
+    zip_greedy(0, na - 1, 0, nb - 1, &steps);
+    steps.push_back({ZipStep::quad, na - 1, nb - 1});
+    return steps;
+  }
+  steps.push_back({ZipStep::quad, 0, 0});
+  zip_greedy(1, na - 1, 1, nb - 1, &steps);
+  steps.push_back({ZipStep::quad, na - 1, nb - 1});
+  return steps;
+}
+
 HalfMesh mesh_half(const HullSurface& hull, const Mesher& mesher, const PanelisationOptions& options,
                    double side) {
   SEAKEEP_VERIFY(options.panels_length >= 1 && options.panels_girth >= 1,
@@ -261,19 +323,12 @@ HalfMesh mesh_half(const HullSurface& hull, const Mesher& mesher, const Panelisa
     const int nb = static_cast<int>(B.nodes.size()) - 1;
     const int a0 = first_vertex[k];
     const int b0 = first_vertex[k + 1];
-    auto ta = [&](int i) { return na > 0 ? static_cast<double>(i) / na : 0.0; };
-    auto tb = [&](int j) { return nb > 0 ? static_cast<double>(j) / nb : 0.0; };
-    int i = 0;
-    int j = 0;
     int last_panel = -1;
-    while (i < na || j < nb) {
-      const bool can_a = i < na;
-      const bool can_b = j < nb;
-      const double m_quad = can_a && can_b ? std::abs(ta(i + 1) - tb(j + 1)) : 1e300;
-      const double m_a = can_a ? std::abs(ta(i + 1) - tb(j)) : 1e300;
-      const double m_b = can_b ? std::abs(ta(i) - tb(j + 1)) : 1e300;
+    for (const ZipStep step : zip_strip(na, nb)) {
+      const int i = step.i;
+      const int j = step.j;
       std::array<int, 4> panel{};
-      if (m_quad <= m_a && m_quad <= m_b) {
+      if (step.kind == ZipStep::quad) {
         panel = {a0 + i, a0 + i + 1, b0 + j + 1, b0 + j};
         double lu = 0;
         double lv = 0;
@@ -284,14 +339,10 @@ HalfMesh mesh_half(const HullSurface& hull, const Mesher& mesher, const Panelisa
           out.worst_length = lu;
           out.worst_girth = lv;
         }
-        ++i;
-        ++j;
-      } else if (m_a <= m_b) {
+      } else if (step.kind == ZipStep::advance_a) {
         panel = {a0 + i, a0 + i + 1, b0 + j, -1};
-        ++i;
       } else {
         panel = {a0 + i, b0 + j + 1, b0 + j, -1};
-        ++j;
       }
       if (side < 0.0) {  // the mirror half: reverse the corner order to keep normals outward
         if (panel[3] < 0) {
