@@ -301,13 +301,25 @@ HalfMesh mesh_half(const HullSurface& hull, const Mesher& mesher, const Panelisa
   // where a station's girth collapses (keel crossing the surface, narrow ends), so that panels there
   // stay compact; the strips between stations of different counts get triangles.
   const int nv = options.panels_girth;
+  std::vector<int> count(stations.size(), 0);
+  for (std::size_t k = 0; k < stations.size(); ++k) {
+    // A station whose wetted girth is below a micrometre per metre is collapsed: one node.
+    if (girth[k] > 1e-6 * std::max(max_girth, 1.0)) {
+      count[k] = std::clamp(static_cast<int>(std::lround(2.0 * nv * girth[k] / max_girth)), 1, nv);
+    }
+  }
+  // Next to a collapsed station (the keel crossing the surface) the strip is a fan from one point on
+  // the surface; one girth panel at the neighbour makes it a single triangle, whose collocation point
+  // lies a third of the neighbour's whole wetted depth below the surface instead of a third of its
+  // top interval.
+  for (std::size_t k = 0; k < stations.size(); ++k) {
+    if (count[k] != 0) continue;
+    if (k > 0 && count[k - 1] > 1) count[k - 1] = 1;
+    if (k + 1 < stations.size() && count[k + 1] > 1) count[k + 1] = 1;
+  }
   for (std::size_t k = 0; k < stations.size(); ++k) {
     Station& s = stations[k];
-    int n = 0;
-    if (girth[k] > 1e-9 * std::max(max_girth, 1.0)) {
-      n = std::clamp(static_cast<int>(std::lround(2.0 * nv * girth[k] / max_girth)), 1, nv);
-    }
-    s.nodes = station_nodes(hull, mesher, s.u, s.v_top, n);
+    s.nodes = station_nodes(hull, mesher, s.u, s.v_top, count[k]);
   }
   // Vertex numbering: station by station.
   std::vector<int> first_vertex(stations.size());

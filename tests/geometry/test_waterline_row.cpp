@@ -133,3 +133,53 @@ TEST_CASE("Re-panelised Wigley: no transition triangle in the waterline row, wat
     CHECK(waves.triangles > 0);
   }
 }
+
+TEST_CASE("Re-panelised Wigley with the bow out of the water: the strip at the keel crossing is one triangle reaching the keel",
+          "[panelise][level3][level4]") {
+  // Where the keel crosses the surface the end station collapses to one point P on the surface and
+  // the strip next to it is a fan from P; its top triangle has two corners on the waterline. With one
+  // girth panel at the neighbour station the fan is a single triangle (P, keel, waterline) whose
+  // third corner is the neighbour's keel point, so its collocation point lies a third of that
+  // station's whole wetted depth down, not a third of its top girth interval.
+  const WigleyHull hull;
+  for (const PanelisationOptions options : {PanelisationOptions{16, 4}, PanelisationOptions{25, 8}}) {
+    int meshes = 0;
+    int end_triangles = 0;
+    int bad = 0;
+    for (double pitch_deg : {-8.0, -10.0, -12.0}) {
+      for (double heave : {1.0, 2.5}) {
+        for (double ratio_l : {0.0, 1.2}) {
+          const double length = ratio_l * 100.0;
+          const double amplitude = ratio_l > 0.0 ? 0.08 * length / (2.0 * pi) : 0.0;
+          const SurfaceElevation eta = ratio_l > 0.0 ? head_wave(length, amplitude, 0.0) : calm_water();
+          const Pose pose = Pose::from_displacements((Vec6() << 0, 0, heave, 0, pitch_deg * pi / 180.0, 0).finished());
+          if (keel_wet(hull, eta, pose)) continue;  // the bow keel must be dry
+          const PanelMesh mapped = map_to_mean_surface(panelise_below(hull, eta, pose, options), eta);
+          ++meshes;
+          for (Index p = 0; p < mapped.panel_count(); ++p) {
+            if (!mapped.is_triangle(p)) continue;
+            int at_surface = 0;
+            bool keel_corner = false;
+            for (int c = 0; c < 3; ++c) {
+              const Index v = mapped.panels(p, c);
+              if (std::abs(mapped.vertices(v, 2)) < 1e-9) {
+                ++at_surface;
+              } else if (std::abs(mapped.vertices(v, 1)) < 1e-9) {
+                keel_corner = true;
+              }
+            }
+            if (at_surface < 2) continue;
+            ++end_triangles;
+            if (!keel_corner) ++bad;
+          }
+        }
+      }
+    }
+    INFO(options.panels_length << " x " << options.panels_girth << ": " << meshes << " meshes with the bow keel dry, "
+                               << end_triangles << " triangles with two corners on the waterline, " << bad
+                               << " of them not reaching the keel");
+    CHECK(meshes >= 6);
+    CHECK(end_triangles >= 2 * meshes);  // one per side at the bow's keel crossing at least
+    CHECK(bad == 0);
+  }
+}
