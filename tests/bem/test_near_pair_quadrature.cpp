@@ -43,12 +43,14 @@ double lag1_radius(const S175Panels& s, bem::HistoryOptions o) {
   return b.eigenvalues().cwiseAbs().maxCoeff();
 }
 
-/// The stern-counter panel: of the panels whose centroid lies less than 1 m deep, the one facing
-/// down the most (160 panels: n_z ≈ −0.83, 0.4 m deep, 11 m long at the stern).
+/// The stern-counter panel: of the panels aft of x = −80 m whose centroid lies less than 1 m deep, the
+/// one facing down the most (160 panels: n_z −0.730 since the waterline-row re-panelisation of
+/// 2026-12-14, −0.83 before it; without the x bound the most downward-facing shallow panel is now one
+/// at x = −73 m, n_z −0.770).
 Index stern_counter_panel(const bem::BemPanels& p) {
   Index best = -1;
   for (Index i = 0; i < p.size(); ++i) {
-    if (p.collocation(i, 2) > -1.0 && (best < 0 || p.normals(i, 2) < p.normals(best, 2))) best = i;
+    if (p.collocation(i, 2) > -1.0 && p.collocation(i, 0) < -80.0 && (best < 0 || p.normals(i, 2) < p.normals(best, 2))) best = i;
   }
   return best;
 }
@@ -66,14 +68,14 @@ TEST_CASE("Near pairs: the S175's lag-1 memory step matrix is a contraction with
   o.near_adaptive = true;
   const double adaptive = lag1_radius(s, o);
   INFO("spectral radius of -dt A^-1 C^1: centroid " << centroid << ", adaptive " << adaptive);
-  CHECK(centroid > 5.0);   // measured 10.75: the ×10-per-step divergence
-  CHECK(adaptive < 0.8);   // measured 0.636
+  CHECK(centroid > 5.0);   // measured 10.75 on the older zip, 6.68 since 2026-12-14: the divergence
+  CHECK(adaptive < 0.8);   // measured 0.636, 0.410 since 2026-12-14
 }
 
 TEST_CASE("Near pairs: the adaptive rule converges for the stern-counter self pair", "[bem][history]") {
   const S175Panels& s = s175_160();
   const Index i = stern_counter_panel(s.panels);
-  REQUIRE(s.panels.normals(i, 2) < -0.8);  // the flared panel facing down
+  REQUIRE(s.panels.normals(i, 2) < -0.7);  // the flared panel facing down (−0.730; −0.83 on the older zip)
   REQUIRE(s.panels.collocation(i, 0) < -80.0);
   const auto coefficients = [&](bool adaptive, double resolution) {
     bem::HistoryOptions o;
@@ -98,7 +100,8 @@ TEST_CASE("Near pairs: the adaptive rule converges for the stern-counter self pa
                 << centroid.row(k));
     // Measured: within 1e-3 of the row's largest value at lags 1–5 (resolution 0.5 against 0.1).
     CHECK((fine.row(k) - reference.row(k)).cwiseAbs().maxCoeff() < 1e-2 * scale);
-    // The centroid point is off by more than the coefficient itself (C_n at lag 1: 11.0 against 0.67).
+    // The centroid point is off by more than the coefficient itself (C_n at lag 1: 11.0 against 0.67 on
+    // the older zip, 7.71 against 0.466 since 2026-12-14).
     CHECK((centroid.row(k) - reference.row(k)).cwiseAbs().maxCoeff() > 0.5 * scale);
   }
 }
