@@ -78,6 +78,12 @@ void StateWriter::put(const std::vector<double>& values) {
   if (!values.empty()) raw(values.data(), values.size() * sizeof(double));
 }
 
+void StateWriter::put(const std::vector<Vec6>& values) {
+  Eigen::MatrixXd m(6, static_cast<Index>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i) m.col(static_cast<Index>(i)) = values[i];
+  put(m);
+}
+
 StateReader::StateReader(std::string_view bytes, std::string what) : bytes_(bytes), what_(std::move(what)) {}
 
 void StateReader::raw(void* data, std::size_t size) {
@@ -226,6 +232,14 @@ Eigen::MatrixXd StateReader::get_matrix(std::string_view name, Index rows, Index
                                       what_, name, m.rows(), m.cols(), rows, cols));
   }
   return m;
+}
+
+std::vector<Vec6> StateReader::get_vec6s(std::string_view name) {
+  const Eigen::MatrixXd m = get_matrix();
+  if (m.rows() != 6 && m.cols() > 0) throw CheckpointError(fmt::format("{}: {} has {} rows, expected 6", what_, name, m.rows()));
+  std::vector<Vec6> values(static_cast<std::size_t>(m.cols()));
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = m.col(static_cast<Index>(i));
+  return values;
 }
 
 void write_file_atomically(const std::string& path, std::string_view bytes) {

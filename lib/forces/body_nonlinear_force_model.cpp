@@ -428,20 +428,6 @@ ForceBreakdown BodyNonlinearForceModel::evaluate(const BodyState& state) const {
 
 namespace {
 
-void put_vec6s(StateWriter& out, const std::vector<Vec6>& values) {
-  Eigen::MatrixXd m(6, static_cast<Index>(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i) m.col(static_cast<Index>(i)) = values[i];
-  out.put(m);
-}
-
-std::vector<Vec6> get_vec6s(StateReader& in, const char* name) {
-  const Eigen::MatrixXd m = in.get_matrix();
-  if (m.rows() != 6 && m.cols() > 0) throw CheckpointError(fmt::format("{}: {} has {} rows, expected 6", in.what(), name, m.rows()));
-  std::vector<Vec6> values(static_cast<std::size_t>(m.cols()));
-  for (std::size_t i = 0; i < values.size(); ++i) values[i] = m.col(static_cast<Index>(i));
-  return values;
-}
-
 constexpr Index record_fields = 11;
 
 Eigen::VectorXd record_column(const WettedMeshRecord& r) {
@@ -483,7 +469,7 @@ void BodyNonlinearForceModel::save_state(StateWriter& out) const {
   out.put(static_cast<std::int64_t>(options_.carry_neighbours));
   out.put(static_cast<std::int64_t>(options_.common.memory_extrapolation));
   out.put(options_.mapping_max_turn_deg);
-  put_vec6s(out, memory_force_);
+  out.put(memory_force_);
   Eigen::MatrixXd records(record_fields, static_cast<Index>(meshes_.size()));
   for (std::size_t k = 0; k < meshes_.size(); ++k) records.col(static_cast<Index>(k)) = record_column(meshes_[k]);
   out.put(records);
@@ -537,7 +523,7 @@ void BodyNonlinearForceModel::restore_state(StateReader& in) {
   in.expect("carry neighbours", static_cast<std::int64_t>(options_.carry_neighbours));
   in.expect("memory extrapolation order", static_cast<std::int64_t>(options_.common.memory_extrapolation));
   in.expect("level-4 mapping turn limit", options_.mapping_max_turn_deg);
-  std::vector<Vec6> force = get_vec6s(in, "the memory forces");
+  std::vector<Vec6> force = in.get_vec6s("the memory forces");
   if (force.empty() || force.size() > static_cast<std::size_t>(options_.common.steps) + 1) {
     throw CheckpointError(fmt::format("{}: {} accepted steps do not fit a level-3 run of {} steps", in.what(), force.size(),
                                       options_.common.steps));

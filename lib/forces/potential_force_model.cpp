@@ -239,30 +239,14 @@ ForceBreakdown PotentialForceModel::evaluate(const BodyState& state) const {
   return out;
 }
 
-namespace {
-void put_vec6s(StateWriter& out, const std::vector<Vec6>& values) {
-  Eigen::MatrixXd m(6, static_cast<Index>(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i) m.col(static_cast<Index>(i)) = values[i];
-  out.put(m);
-}
-
-std::vector<Vec6> get_vec6s(StateReader& in, const char* name) {
-  const Eigen::MatrixXd m = in.get_matrix();
-  if (m.rows() != 6) throw CheckpointError(fmt::format("{}: {} has {} rows, expected 6", in.what(), name, m.rows()));
-  std::vector<Vec6> values(static_cast<std::size_t>(m.cols()));
-  for (std::size_t i = 0; i < values.size(); ++i) values[i] = m.col(static_cast<Index>(i));
-  return values;
-}
-}  // namespace
-
 void PotentialForceModel::save_state(StateWriter& out) const {
   out.section("forces.potential_force_model");
   out.put(static_cast<std::int64_t>(level_));
   out.put(static_cast<std::int64_t>(wetted_.panel_count()));
   out.put(dt_);
   out.put(speed_);
-  put_vec6s(out, memory_projection_);
-  put_vec6s(out, memory_force_);
+  out.put(memory_projection_);
+  out.put(memory_force_);
   out.put(static_cast<std::int64_t>(panel_memory_.size()));
   for (const Eigen::VectorXd& v : panel_memory_) out.put(v);
   out.put(panel_.potential);
@@ -278,8 +262,8 @@ void PotentialForceModel::restore_state(StateReader& in) {
   in.expect("wetted panels", static_cast<std::int64_t>(wetted_.panel_count()));
   in.expect("dt", dt_);
   in.expect("forward speed", speed_);
-  std::vector<Vec6> projection = get_vec6s(in, "the memory projections");
-  std::vector<Vec6> force = get_vec6s(in, "the memory forces");
+  std::vector<Vec6> projection = in.get_vec6s("the memory projections");
+  std::vector<Vec6> force = in.get_vec6s("the memory forces");
   const Index n = solver_->panels().size();
   if (force.size() != projection.size() || projection.size() > static_cast<std::size_t>(options_.steps)) {
     throw CheckpointError(fmt::format("{}: {} memory projections and {} memory forces do not fit a run of {} steps",

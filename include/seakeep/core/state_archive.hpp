@@ -35,6 +35,7 @@ class StateWriter {
   void put(const Eigen::Ref<const Eigen::MatrixXd>& matrix);  ///< a matrix or vector with its shape
   void put(const Eigen::Ref<const Eigen::MatrixXf>& matrix);  ///< a single-precision matrix with its shape
   void put(const std::vector<double>& values);                ///< a list of numbers
+  void put(const std::vector<Vec6>& values);                  ///< a list of 6-vectors (a 6 × n matrix)
   /// The archive so far.
   [[nodiscard]] const std::string& bytes() const noexcept { return bytes_; }
 
@@ -57,6 +58,9 @@ class StateReader {
   Eigen::MatrixXd get_matrix();           ///< the next matrix, any shape
   Eigen::MatrixXf get_matrix_single();    ///< the next single-precision matrix
   std::vector<double> get_doubles();      ///< the next list of numbers
+  /// The next list of 6-vectors (put(const std::vector<Vec6>&)); `name` in the message of a matrix
+  /// that is not 6 × n.
+  std::vector<Vec6> get_vec6s(std::string_view name);
   /// Reads an integer and checks it equals `expected` (`name` and both values in the message).
   void expect(std::string_view name, std::int64_t expected);
   /// Reads a double and checks it equals `expected` bit for bit.
