@@ -13,18 +13,11 @@
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/panelise.hpp>
 
+#include "head_wave.hpp"
+
 using namespace seakeep;
 using namespace seakeep::geometry;
-
-namespace {
-
-/// A head wave of length λ and amplitude A (travelling towards −x) at phase ε.
-SurfaceElevation head_wave(double length, double amplitude, double phase) {
-  const double k = 2.0 * pi / length;
-  return [k, amplitude, phase](double x, double) { return amplitude * std::cos(-k * x + phase); };
-}
-
-}  // namespace
+using seakeep::geometry_test::head_wave;
 
 TEST_CASE("Level-4 mapped surface: bounded by z = 0, every panel keeps positive area and orientation",
           "[panelise][level4]") {

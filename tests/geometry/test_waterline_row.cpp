@@ -19,16 +19,13 @@
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/panelise.hpp>
 
+#include "head_wave.hpp"
+
 using namespace seakeep;
 using namespace seakeep::geometry;
+using seakeep::geometry_test::head_wave;
 
 namespace {
-
-/// A head wave of length λ and amplitude A (travelling towards −x) at phase ε.
-SurfaceElevation head_wave(double length, double amplitude, double phase) {
-  const double k = 2.0 * pi / length;
-  return [k, amplitude, phase](double x, double) { return amplitude * std::cos(-k * x + phase); };
-}
 
 /// Whether the Wigley keel line (z = −T on the centre plane) lies below η over the whole length at
 /// `pose`: then no station collapses and every strip between stations has a waterline edge.
