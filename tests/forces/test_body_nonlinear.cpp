@@ -16,29 +16,14 @@
 #include <seakeep/waves/airy.hpp>
 
 #include "../bem/level1_near_rule.hpp"
+#include "wigley_head_sea.hpp"
 
 using namespace seakeep;
 
 namespace {
 
 forces::PotentialModelOptions wigley_options(double speed, int steps, double dt) {
-  const auto hull = std::make_shared<geometry::WigleyHull>();
-  const double length = 1.2 * 100.0;
-  const double k = 2.0 * pi / length;
-  waves::LinearWaveOptions wo;
-  wo.heading = pi;
-  forces::PotentialModelOptions o;
-  o.hull = hull;
-  o.wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(0.08 / k, length, 0.0, wo));
-  o.wetted_mesh = {8, 3};
-  o.fk_mesh = {12, 6};
-  o.fk_subdivision = 2;
-  o.dt = dt;
-  o.steps = steps;
-  o.speed = speed;
-  const auto h = geometry::compute_hydrostatics(geometry::panelise_wetted(*hull, {8, 3}));
-  o.mass = forces::default_mass_properties(hull->particulars(), h, o.rho);
-  return o;
+  return forces_test::wigley_head_sea(speed, steps, dt);
 }
 
 double scaled(const Vec6& a, const Vec6& b, double scale) { return (a - b).cwiseAbs().maxCoeff() / scale; }

@@ -18,6 +18,8 @@
 #include <seakeep/green/rankine.hpp>
 #include <seakeep/waves/airy.hpp>
 
+#include "wigley_head_sea.hpp"
+
 using namespace seakeep;
 
 namespace {
@@ -27,22 +29,8 @@ constexpr int steps = 8;
 
 /// The Wigley hull, 8 × 3 panels a side, in a head regular wave of kA 0.08 at λ/L 1.2, held at rest.
 forces::PotentialModelOptions wigley_options(forces::Level level) {
-  const auto hull = std::make_shared<geometry::WigleyHull>();
-  const double length = 1.2 * 100.0;
-  const double k = 2.0 * pi / length;
-  waves::LinearWaveOptions wo;
-  wo.heading = pi;
-  forces::PotentialModelOptions o;
+  forces::PotentialModelOptions o = forces_test::wigley_head_sea(0.0, steps, dt);
   o.level = level;
-  o.hull = hull;
-  o.wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(0.08 / k, length, 0.0, wo));
-  o.wetted_mesh = {8, 3};
-  o.fk_mesh = {12, 6};
-  o.fk_subdivision = 2;
-  o.dt = dt;
-  o.steps = steps;
-  const auto h = geometry::compute_hydrostatics(geometry::panelise_wetted(*hull, {8, 3}));
-  o.mass = forces::default_mass_properties(hull->particulars(), h, o.rho);
   return o;
 }
 
