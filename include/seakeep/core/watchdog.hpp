@@ -14,9 +14,15 @@ namespace seakeep {
 /// and the reciprocal condition estimate. `seakeep run` exits with status 6 on it.
 class SingularSystemError : public DivergenceError {
  public:
+  /// Error at simulation time `time` [s] and step `step` (both 0 when thrown by the BEM outside a
+  /// time loop), pointing at `panel`, with reciprocal condition estimate `rcond`; `what` is the message.
   SingularSystemError(double time, int step, long panel, double rcond, const std::string& what)
       : DivergenceError(time, step, what), panel_(panel), rcond_(rcond) {}
+  /// Panel the diagnosis points at (-1 when none); the index counts the hull panels first, then
+  /// the interior-lid panels, if any (bem::BemPanels::lid_mesh).
   [[nodiscard]] long panel() const noexcept { return panel_; }
+  /// Reciprocal 1-norm condition estimate of the LU-factorised influence matrix (the watchdog's
+  /// limit is 1e-12); 0 when duplicated panels were caught before the factorisation.
   [[nodiscard]] double rcond() const noexcept { return rcond_; }
 
  private:
@@ -28,6 +34,7 @@ class SingularSystemError : public DivergenceError {
 /// (the hull under water) at levels 2–3. `seakeep run` exits with status 7 on it.
 class WettedSurfaceError : public DivergenceError {
  public:
+  /// Same arguments as DivergenceError: the time [s] and step at fault, and the message.
   using DivergenceError::DivergenceError;
 };
 
