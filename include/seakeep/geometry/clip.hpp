@@ -40,13 +40,15 @@ void hydrostatic_wrench_below(const PanelMesh& mesh, const SurfaceElevation& eta
 /// Waterline segments as geometry: end points, lengths and unit normals N̄ lying in the horizontal
 /// plane, perpendicular to the segment and pointing out of the body into the fluid.
 struct WaterlineGeometry {
-  Points start;
-  Points end;
-  Points normals;
-  Eigen::VectorXd lengths;
+  Points start;              ///< segment start points, one row per segment [m], in the mesh's frame
+  Points end;                ///< segment end points [m]
+  Points normals;            ///< unit normals N̄ (z component 0), out of the body; zero for a vertical segment
+  Eigen::VectorXd lengths;   ///< segment lengths [m]
   std::vector<int> panels;  ///< the wetted panel each segment bounds
 };
 
+/// The segments of `mesh.waterline` as WaterlineGeometry, in their order, with each normal oriented
+/// by its panel's outward normal; empty when the mesh has no waterline.
 WaterlineGeometry waterline_geometry(const PanelMesh& mesh);
 
 }  // namespace seakeep::geometry

@@ -41,6 +41,7 @@ class HullSurface {
   [[nodiscard]] virtual std::string name() const = 0;
 };
 
+/// Shared handle to an immutable hull surface, the form in which hulls are passed between layers.
 using HullPtr = std::shared_ptr<const HullSurface>;
 
 }  // namespace seakeep::geometry

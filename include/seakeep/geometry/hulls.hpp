@@ -16,7 +16,10 @@ class SectionHull : public HullSurface {
   [[nodiscard]] virtual Vec3 section_point(double u, double s) const = 0;
 
  protected:
+  /// Number of chords over s ∈ [0, 1] that sample the girth measure at each point() call.
   int girth_samples = 96;
+  /// Weight λ of the curvature term in the girth measure m = ℓ/G + λ K/K_G (ℓ arc length, G girth,
+  /// K = ∫ κ^(1/3) ds, K_G its total); 0: v proportional to arc length.
   double turning_weight = 2.0;
 };
 
@@ -26,6 +29,7 @@ class SectionHull : public HullSurface {
 /// Defaults L 100 m, B 10 m, T 6.25 m, D 12.194 m (the paper's Table 1).
 class WigleyHull final : public SectionHull {
  public:
+  /// The hull of particulars `p`; ParameterError unless L, B, T > 0 and D ≥ T.
   explicit WigleyHull(HullParticulars p = {100.0, 10.0, 6.25, 12.194});
   /// Half-breadth at (x, z) [m], eq. (22) below z = 0, the waterline value above.
   [[nodiscard]] double half_breadth(double x, double z) const;
@@ -41,7 +45,10 @@ class WigleyHull final : public SectionHull {
 /// the ITTC Wigley model), wall-sided above z = 0 up to the deck at z = D − T.
 class ParabolicWigleyHull final : public SectionHull {
  public:
+  /// The hull of particulars `p` (default as WigleyHull); ParameterError unless L, B, T > 0 and D ≥ T.
   explicit ParabolicWigleyHull(HullParticulars p = {100.0, 10.0, 6.25, 12.194});
+  /// Half-breadth at (x, z) [m], hull frame: (B/2)(1 − ξ²)(1 − ζ²) below z = 0, the waterline value
+  /// above, 0 beyond |x| = L/2.
   [[nodiscard]] double half_breadth(double x, double z) const;
   [[nodiscard]] Vec3 section_point(double u, double s) const override;
   [[nodiscard]] HullParticulars particulars() const override { return p_; }
@@ -67,6 +74,7 @@ class Hemisphere final : public HullSurface {
   [[nodiscard]] Vec3 point(double u, double v) const override;
   [[nodiscard]] HullParticulars particulars() const override;
   [[nodiscard]] std::string name() const override;
+  /// Radius a [m].
   [[nodiscard]] double radius() const { return a_; }
 
  private:

@@ -26,7 +26,7 @@ struct Hydrostatics {
   double bm_l = 0.0;             ///< longitudinal metacentric radius I_L / ∇ [m]
   /// Waterplane moments about the origin, for the restoring matrix.
   double waterplane_sx = 0.0, waterplane_sy = 0.0;                        ///< ∫ x dA, ∫ y dA
-  double waterplane_sxx = 0.0, waterplane_syy = 0.0, waterplane_sxy = 0.0; ///< ∫ x², y², xy dA
+  double waterplane_sxx = 0.0, /**< ∫ x² dA [m⁴] */ waterplane_syy = 0.0, /**< ∫ y² dA [m⁴] */ waterplane_sxy = 0.0; ///< ∫ x², y², xy dA
 };
 
 /// Computes the hydrostatics of a wetted mesh (normals out of the body, waterline on z = 0).
@@ -35,6 +35,7 @@ Hydrostatics compute_hydrostatics(const PanelMesh& wetted);
 
 /// GM_T = VCB + BM_T − VCG and GM_L likewise, with VCG measured from z = 0 [m].
 double gm_t(const Hydrostatics& h, double vcg);
+/// GM_L = VCB + BM_L − VCG [m], with VCG measured from z = 0.
 double gm_l(const Hydrostatics& h, double vcg);
 
 /// The 6×6 linear hydrostatic-gravitational restoring matrix C (F = −C ξ) for motions ξ of the
@@ -54,7 +55,7 @@ struct Equilibrium {
   double heel = 0.0;     ///< roll angle [rad]
   Pose pose;             ///< earth = pose(hull frame)
   Hydrostatics hydrostatics;  ///< at the equilibrium, in the earth frame
-  int iterations = 0;
+  int iterations = 0;         ///< Newton iterations taken (0: the design waterline already balanced; at most 40)
 };
 
 /// Finds heave, pitch (and roll, when `solve_heel`) such that buoyancy balances the weight of

@@ -60,9 +60,9 @@ void check_mesh(const PanelMesh& mesh, const MeshCheckOptions& options = {});
 
 /// An edge bounding exactly one panel, traversed from vertex_a to vertex_b by that panel.
 struct BoundaryEdge {
-  int vertex_a = -1;
-  int vertex_b = -1;
-  int panel = -1;
+  int vertex_a = -1;  ///< first vertex in the panel's traversal (index into PanelMesh::vertices)
+  int vertex_b = -1;  ///< second vertex in the panel's traversal
+  int panel = -1;     ///< the one panel the edge bounds (row of PanelMesh::panels)
 };
 
 /// The edges of the mesh that bound exactly one panel (the waterline of an open wetted surface,

@@ -94,6 +94,7 @@ class OffsetsHull final : public HullSurface {
   [[nodiscard]] const OffsetsTable& table() const noexcept { return table_; }
   /// x of the stern (u = 0) and bow (u = 1) closure stations [m].
   [[nodiscard]] double x_aft() const noexcept { return x_aft_; }
+  /// x of the bow closure station (u = 1) [m].
   [[nodiscard]] double x_fore() const noexcept { return x_fore_; }
   /// Height of the deck edge v = 1 [m].
   [[nodiscard]] double deck_z() const noexcept { return deck_z_; }
@@ -106,8 +107,9 @@ class OffsetsHull final : public HullSurface {
   /// for tests and diagnostics.
   struct SectionCurve {
     std::vector<double> v;      ///< nodes, 0 … 1, strictly increasing
-    std::vector<double> y, z;   ///< values at the nodes
-    std::vector<double> dy, dz; ///< PCHIP slopes d/dv at the nodes
+    std::vector<double> y, /**< half-breadths y [m] at the nodes */ z;   ///< values at the nodes
+    std::vector<double> dy, /**< PCHIP slopes dy/dv [m] at the nodes */ dz; ///< PCHIP slopes d/dv at the nodes
+    /// (y, z) [m] at `v` (clamped to [0, 1]) by the piecewise-cubic Hermite interpolant, y ≥ 0.
     [[nodiscard]] Eigen::Vector2d evaluate(double v) const;
   };
 

@@ -48,19 +48,27 @@ struct PanelMesh {
   Points centroids;      ///< Np × 3 panel centroids [m]
   Points normals;        ///< Np × 3 unit normals, out of the body into the fluid
   Eigen::VectorXd areas; ///< Np panel areas [m²]
-  Symmetry symmetry = Symmetry::none;
+  Symmetry symmetry = Symmetry::none;  ///< whole surface, or the y >= 0 half of a port–starboard symmetric one
   /// Waterline segments, when the mesh was cut by a free or cutting surface (empty otherwise).
   std::vector<WaterlineSegment> waterline;
   /// Where the mesh came from, for error messages (file name or hull description).
   std::string source;
 
+  /// Number of panels Np (of the stored half only, for a half mesh).
   [[nodiscard]] Index panel_count() const noexcept { return panels.rows(); }
+  /// Number of vertices Nv.
   [[nodiscard]] Index vertex_count() const noexcept { return vertices.rows(); }
+  /// Whether panel `panel` is a triangle (-1 in column 3).
   [[nodiscard]] bool is_triangle(Index panel) const noexcept { return panels(panel, 3) < 0; }
+  /// 3 for a triangular panel, 4 for a quadrilateral.
   [[nodiscard]] int corner_count(Index panel) const noexcept { return is_triangle(panel) ? 3 : 4; }
+  /// Coordinates of vertex `v` [m], in the mesh's frame.
   [[nodiscard]] Vec3 vertex(Index v) const { return vertices.row(v).transpose(); }
+  /// Corner `k` (0 … corner_count − 1, counter-clockwise seen from the fluid) of panel `panel` [m].
   [[nodiscard]] Vec3 corner(Index panel, int k) const { return vertex(panels(panel, k)); }
+  /// Stored centroid of panel `panel` [m] (as of the last update_properties()).
   [[nodiscard]] Vec3 centroid(Index panel) const { return centroids.row(panel).transpose(); }
+  /// Stored unit normal of panel `panel`, out of the body into the fluid (as of the last update_properties()).
   [[nodiscard]] Vec3 normal(Index panel) const { return normals.row(panel).transpose(); }
 
   /// Recomputes centroids, normals and areas from vertices and panels.

@@ -22,6 +22,8 @@ enum class StationSpacing { uniform, cosine };
 struct PanelisationOptions {
   int panels_length = 40;  ///< panels along the hull (u direction), per side
   int panels_girth = 10;   ///< panels along the girth (v direction) at the largest wetted station
+  /// Stations uniform in u, or cosine-spaced (u = (1 − cos πt)/2 for uniform t: closer together
+  /// towards the bow and stern ends).
   StationSpacing spacing = StationSpacing::uniform;
   /// When > 0, counts are raised until no quadrilateral exceeds this length/width ratio.
   double max_aspect_ratio = 0.0;
