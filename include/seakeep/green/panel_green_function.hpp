@@ -19,6 +19,8 @@ namespace seakeep::green {
 /// One flat source panel: 3 or 4 corners, counter-clockwise seen from the side its normal points to
 /// (green/rankine.hpp; the BEM's normals point out of the body, into the fluid).
 struct SourcePanel {
+  /// Corner positions [m], in the frame of the field points (the BEM's: earth-fixed); corners[3]
+  /// is unused for a triangle.
   std::array<Vec3, 4> corners{};
   int corner_count = 4;  ///< 3 or 4
 };
@@ -71,7 +73,9 @@ class PanelGreenFunction {
 
  protected:
   PanelGreenFunction() = default;
+  /// Copyable by derived kernels only (protected: no slicing through the interface).
   PanelGreenFunction(const PanelGreenFunction&) = default;
+  /// Copy-assignable by derived kernels only (protected: no slicing through the interface).
   PanelGreenFunction& operator=(const PanelGreenFunction&) = default;
 };
 

@@ -47,19 +47,19 @@ namespace seakeep::green {
 /// Non-dimensional transient kernel values at (μ, β): H (for Gf), F (for Gf_t) and F_R, F_Z (for
 /// ∂Gf_t/∂R and ∂Gf_t/∂Z); definitions in the file comment.
 struct TransientKernel {
-  double H = 0.0;
-  double F = 0.0;
-  double F_R = 0.0;
-  double F_Z = 0.0;
+  double H = 0.0;    ///< H(μ, β) [-]; Gf = (2/r0) H
+  double F = 0.0;    ///< F = ∂H/∂β [-]; Gf_t = 2 √(g/r0³) F
+  double F_R = 0.0;  ///< F_R(μ, β) [-]; ∂Gf_t/∂R = 2 √g r0^{-5/2} F_R
+  double F_Z = 0.0;  ///< F_Z(μ, β) [-]; ∂Gf_t/∂Z = 2 √g r0^{-5/2} F_Z
 };
 
 /// Dimensional transient Green function values at (R, Z, t): Gf [1/m], Gf_t [1/(m s)],
 /// dGft_dR and dGft_dZ [1/(m² s)]; definitions in the file comment.
 struct TransientGreen {
-  double Gf = 0.0;
-  double Gf_t = 0.0;
-  double dGft_dR = 0.0;
-  double dGft_dZ = 0.0;
+  double Gf = 0.0;       ///< Gf [1/m] (left 0 by TransientKernelTable::evaluate_memory)
+  double Gf_t = 0.0;     ///< ∂Gf/∂t [1/(m s)]
+  double dGft_dR = 0.0;  ///< ∂Gf_t/∂R [1/(m² s)]
+  double dGft_dZ = 0.0;  ///< ∂Gf_t/∂Z [1/(m² s)]
 };
 
 namespace detail {

@@ -220,10 +220,10 @@ class TransientKernelTable {
  public:
   /// Degrees of the near (β < small_beta_max) patches in μ and λ = β²/4.
   static constexpr int near_deg_mu = 5;
-  static constexpr int near_deg_lambda = 5;
+  static constexpr int near_deg_lambda = 5;  ///< Chebyshev degree in λ = β²/4 of the near patches
   /// Degrees of the far patches in μ and w = 4/β².
   static constexpr int far_deg_mu = 4;
-  static constexpr int far_deg_w = 3;
+  static constexpr int far_deg_w = 3;  ///< Chebyshev degree in w = 4/β² of the far patches
   /// The switch between the near and far tables.
   static constexpr double small_beta_max = 10.0;
   /// Finest dyadic μ split (2^max_mu_depth cells per strip).
@@ -261,7 +261,9 @@ class TransientKernelTable {
 
   /// Number of patches (near, far) and bytes of coefficient data and index.
   std::size_t near_patches() const noexcept { return near_patches_; }
+  /// Number of far (β ≥ small_beta_max) patches.
   std::size_t far_patches() const noexcept { return far_patches_; }
+  /// Bytes held by the coefficient data and the patch index.
   std::size_t memory_bytes() const noexcept {
     return data_.size() * sizeof(double) + index_.size() * sizeof(std::uint32_t);
   }
