@@ -84,9 +84,13 @@ class IncidentWave {
 
  protected:
   IncidentWave() = default;
+  /// Copyable by derived waves only (protected: no slicing through the interface).
   IncidentWave(const IncidentWave&) = default;
+  /// Copy-assignable by derived waves only (protected: no slicing through the interface).
   IncidentWave& operator=(const IncidentWave&) = default;
+  /// Movable by derived waves only (protected: no slicing through the interface).
   IncidentWave(IncidentWave&&) = default;
+  /// Move-assignable by derived waves only (protected: no slicing through the interface).
   IncidentWave& operator=(IncidentWave&&) = default;
 };
 

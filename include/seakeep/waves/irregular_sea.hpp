@@ -73,6 +73,7 @@ class IrregularSea final : public IncidentWave {
   [[nodiscard]] double discrete_moment(int n) const noexcept;
   /// Frequency range [rad/s] the components were drawn from.
   [[nodiscard]] double omega_min() const noexcept { return omega_min_; }
+  /// Upper end ω_max of that range [rad/s].
   [[nodiscard]] double omega_max() const noexcept { return omega_max_; }
   /// Period after which the record repeats [s]: 2π/Δω for FrequencyScheme::uniform, +∞ otherwise.
   [[nodiscard]] double repeat_period() const noexcept { return repeat_period_; }

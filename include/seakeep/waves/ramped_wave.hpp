@@ -11,6 +11,9 @@
 
 namespace seakeep::waves {
 
+/// An incident wave ramped up over T_r [s] from t = 0: the wrapped wave's elevation, velocity,
+/// potential and dynamic pressure times r(t) (0 for t ≤ 0), plus the r'(t) terms in ∂u/∂t, ∂φ/∂t
+/// and the pressure (see the file comment).
 class RampedWave final : public IncidentWave {
  public:
   /// ParameterError for a null wave or a ramp time that is negative or not finite (0: no ramp).
@@ -18,6 +21,7 @@ class RampedWave final : public IncidentWave {
 
   /// r(t) and r'(t).
   [[nodiscard]] double factor(double t) const noexcept;
+  /// r'(t) = dr/dt [1/s]; 0 outside 0 < t < T_r.
   [[nodiscard]] double factor_rate(double t) const noexcept;
 
   [[nodiscard]] double elevation(double x, double y, double t) const noexcept override;

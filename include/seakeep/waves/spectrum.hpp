@@ -26,7 +26,9 @@ class WaveSpectrum {
 
  protected:
   WaveSpectrum() = default;
+  /// Copyable by derived spectra only (protected: no slicing through the interface).
   WaveSpectrum(const WaveSpectrum&) = default;
+  /// Copy-assignable by derived spectra only (protected: no slicing through the interface).
   WaveSpectrum& operator=(const WaveSpectrum&) = default;
 };
 
