@@ -27,44 +27,51 @@ struct WaveSpec {
   double mean_period = 0.0;            ///< T1 [s] (ITTC)
   double peak_period = 0.0;            ///< T_p [s] (JONSWAP)
   double gamma = 3.3;                  ///< JONSWAP peak enhancement
-  int components = 200;
-  unsigned long long seed = 1;
+  int components = 200;                ///< irregular: number of components (equal-energy bins; 1 to 100000, checked by the sea)
+  unsigned long long seed = 1;         ///< irregular: seed of the random phases (same seed, same sea)
   double heading_deg = 180.0;          ///< direction of travel from +x; 180 = head seas
 };
 
 /// One simulation case, as read (units SI unless the key says otherwise).
 struct Case {
   std::string source;  ///< file name
-  std::string title;
+  std::string title;   ///< free text echoed in the log and in summary.json
+  /// Force level of Singh & Sen (2007) §2: 1 linear, 2 Froude–Krylov and hydrostatics on the exact
+  /// wetted hull, 3 body nonlinear, 4 body exact.
   int level = 1;
   // [hull]
+  /// [hull] name: the hull surface, named as the HULL argument of the other commands (e.g. "wigley",
+  /// "s175", "hemisphere:radius=R"); resolved by the run, which refuses a mesh file.
   std::string hull = "wigley";
-  int panels_length = 40;
+  int panels_length = 40;  ///< panels along the length of the mean wetted hull, per side (≥ 2)
+  /// Panels along the girth of the mean wetted hull, per side (≥ 1); the level-2 to-deck mesh uses
+  /// twice this.
   int panels_girth = 10;
-  int fk_subdivision = 4;
+  int fk_subdivision = 4;  ///< each panel split n × n for the Froude–Krylov and hydrostatic quadrature (1 to 16)
   // [loading] (optional: defaults per hull)
-  std::optional<double> mass;
+  std::optional<double> mass;           ///< body mass [kg]; absent: ρ∇ of the mean wetted mesh
   std::optional<Vec3> cog;              ///< hull frame [m]
   std::optional<Vec3> radii_of_gyration;  ///< k_xx, k_yy, k_zz [m]
   // [speed]
-  std::optional<double> froude;
+  std::optional<double> froude;         ///< Froude number U/√(gL), L the hull length (not with speed)
   std::optional<double> speed;          ///< [m/s]
   // [wave]
-  WaveSpec wave;
+  WaveSpec wave;                        ///< the incident wave ([wave])
   // [time]
-  double dt = 0.0;
-  double duration = 0.0;
+  double dt = 0.0;                      ///< time step Δt [s] (required)
+  double duration = 0.0;                ///< simulated time [s] (required, ≥ dt)
   std::string integrator = "rk4";       ///< "rk4", "euler" (forward, the paper's) or "semi_implicit_euler"
   double ramp = 0.0;                    ///< wave ramp-up time [s]
   // [dofs]
+  /// Free degrees of freedom, surge … yaw (default heave and pitch); the others are held at 0.
   std::array<bool, 6> free{false, false, true, false, true, false};
   // [output]
   std::optional<Vec3> probe;            ///< hull-frame point for relative motion (default: FP keel)
   double slam_coefficient = 1.0;        ///< k_s of p_s = ½ k_s ρ V_R²
   double transient = -1.0;              ///< analysis starts after this time [s] (< 0: half the run)
   // [environment]
-  double rho = 1025.0;
-  double g = 9.81;
+  double rho = 1025.0;                  ///< water density ρ [kg/m³]
+  double g = 9.81;                      ///< gravitational acceleration g [m/s²]
   // [nonlinear] (levels 3–4)
   std::optional<double> memory_length;  ///< T_mem [s] of the memory sums (absent: the whole history)
   std::string dry_points = "zero";      ///< "zero" (the paper's φ = 0) or "continued"
@@ -82,7 +89,7 @@ struct CaseKey {
   std::string_view default_value;
   std::string_view default_note;   ///< the default in words where there is no literal ("required", ...)
   std::string_view valid;          ///< what is accepted (by the parser or, where stated, by the run)
-  std::string_view description;
+  std::string_view description;    ///< what the key sets, in words (the "meaning" column of docs/case-file.md)
 };
 
 /// Every key the parser accepts, table by table ("" first), in documentation order.

@@ -47,6 +47,8 @@ struct WamitRadiation {
   std::optional<Mat6> added_mass_infinite;  ///< A∞, written with PER = 0
 };
 
+/// Six complex force and moment amplitudes, surge … yaw (in WamitExcitation per unit wave
+/// amplitude: [N/m, N·m/m]).
 using Force6c = Eigen::Matrix<std::complex<double>, 6, 1>;
 
 /// Excitation per unit wave amplitude for the .3 file: force[h][f] at heading h and frequency f.
@@ -60,10 +62,15 @@ struct WamitExcitation {
 /// The exponent k of ρ L^k for A_ij (1-based modes i, j).
 int wamit_radiation_exponent(int i, int j);
 
+/// Writes the .1 file to `out` (the A(0) and A∞ rows first when given, then each frequency, all 36
+/// I, J pairs); ParameterError for a non-positive frequency or scale, or mismatched sizes.
 void write_wamit_1(std::ostream& out, const WamitRadiation& data, const WamitScales& scales = {});
+/// Writes the .3 file to `out` (per frequency, per heading, the selected modes); ParameterError for
+/// a non-positive frequency or scale, a non-finite heading, or mismatched sizes.
 void write_wamit_3(std::ostream& out, const WamitExcitation& data, const WamitScales& scales = {});
 /// Write to a file; seakeep::InputError naming the file when it cannot be written.
 void write_wamit_1(const std::string& path, const WamitRadiation& data, const WamitScales& scales = {});
+/// Write to a file; seakeep::InputError naming the file when it cannot be written.
 void write_wamit_3(const std::string& path, const WamitExcitation& data, const WamitScales& scales = {});
 
 }  // namespace seakeep::io
