@@ -30,7 +30,7 @@ namespace seakeep::bem {
 struct BodyNonlinearOptions {
   double dt = 0.0;   ///< Δt [s]
   int steps = 0;     ///< largest number of steps after t = 0 (the run length)
-  double g = default_gravity;
+  double g = default_gravity;  ///< gravitational acceleration [m/s²] of the transient kernel and the waterline weight
   /// Forward speed U [m/s] of the ship frame along +x (0: zero speed).
   double speed = 0.0;
   /// At speed: the waterline line integral of eq. (12) over every past waterline Γ(τ_m), with the
@@ -46,11 +46,15 @@ struct BodyNonlinearOptions {
   /// the level-1 history's rule. Level 3 must use level 1's rule to agree with it on a fixed mesh:
   /// when level 1 changes its default, change this one (tests/bem/level1_near_rule.hpp checks).
   bool near_adaptive = false;
+  /// Adaptive rule: the largest cell size as a fraction of a lower bound of the cell's distance
+  /// from the point's image (HistoryOptions::near_resolution); must be > 0 when near_adaptive.
   double near_resolution = 0.5;
   /// The adaptive rule takes a near pair only when the past panel's longest side exceeds
   /// near_adaptive_threshold × near_resolution × a lower bound of its image distance from the
   /// point (ConvolutionHistory's rule); other near pairs keep the centroid rule. 0: every near pair.
   double near_adaptive_threshold = 4.0;
+  /// A pair is near when the distance from the current point to the image (in z = 0) of the past
+  /// panel's centroid is below near_ratio × that panel's radius (largest centroid-to-corner distance).
   double near_ratio = 2.0;
   /// Largest memory the stored past surfaces may take [bytes] (about 18 doubles a panel and step).
   std::size_t memory_budget_bytes = std::size_t{4} << 30;
@@ -84,7 +88,7 @@ struct PastSurface {
   /// Per panel: the corners (a triangle with its last corner repeated) and the square of the
   /// near-pair distance (near_ratio × the largest distance from the centroid to a corner)².
   std::vector<std::array<Vec3, 4>> corners;
-  Eigen::VectorXd near_distance2;
+  Eigen::VectorXd near_distance2;  ///< per panel: (near_ratio × radius)² [m²]
   Eigen::VectorXd radius;  ///< the largest distance from the centroid to a corner
   Index panels = 0;  ///< the first `panels` points are panels, the rest waterline segments
   double time = 0.0; ///< τ_m [s]
@@ -94,6 +98,8 @@ struct PastSurface {
 /// condition, once per accepted step (t_M = M Δt, M = 0, 1, ...).
 class BodyNonlinearSolver {
  public:
+  /// Checks the options (ParameterError: Δt ≤ 0, steps < 1, g ≤ 0, U not finite, T_mem < Δt, a
+  /// non-positive near_resolution with near_adaptive, ...); no surface yet: set_surface() comes first.
   explicit BodyNonlinearSolver(const BodyNonlinearOptions& options);
 
   /// The wetted mesh of the next step (ship frame at t_M, whole surface below z = 0, normals out of
@@ -112,14 +118,19 @@ class BodyNonlinearSolver {
   /// D_x A⁻¹ v on the current mesh: ∂/∂x of the impulsive response (fluid side).
   [[nodiscard]] Eigen::MatrixXd impulsive_gradient_x(const Eigen::MatrixXd& normal_velocity) const;
 
+  /// Collocation data of the current wetted mesh (that of the last set_surface()).
   [[nodiscard]] const BemPanels& panels() const noexcept { return panels_; }
+  /// Steps taken so far, i.e. past surfaces stored (M of the next step()).
   [[nodiscard]] int steps_taken() const noexcept { return static_cast<int>(past_.size()); }
+  /// The time step Δt [s] of the options.
   [[nodiscard]] double dt() const noexcept { return options_.dt; }
+  /// The options the solver was built with.
   [[nodiscard]] const BodyNonlinearOptions& options() const noexcept { return options_; }
   /// The stored past surfaces, oldest first.
   [[nodiscard]] const std::vector<PastSurface>& history() const noexcept { return past_; }
   /// Transient-kernel evaluations so far (all recomputed: Σ_M N_M Σ_{m<M} K_m).
   [[nodiscard]] std::size_t kernel_evaluations() const noexcept { return evaluations_; }
+  /// Wall-clock seconds spent so far, by part of the step.
   [[nodiscard]] const BodyNonlinearTimings& timings() const noexcept { return timings_; }
   /// The convolution part of φ at the current collocation points after the last step: the memory
   /// sum Σ_m Σ_j C_φ σ^m_j alone (φ = P σ^M + this), smooth along the hull.

@@ -36,7 +36,7 @@ enum class MemoryKind { normal, potential, gradient_x };
 struct HistoryOptions {
   double dt = 0.0;        ///< time step Δt [s]
   int steps = 0;          ///< number of lags kept (the run length in steps)
-  double g = default_gravity;
+  double g = default_gravity;  ///< gravitational acceleration [m/s²] of the transient kernel and the waterline weight
   /// Largest memory the cached coefficients may take [bytes]; a run that would need more is
   /// refused before any work starts, with the numbers.
   std::size_t memory_budget_bytes = std::size_t{4} << 30;
@@ -50,6 +50,8 @@ struct HistoryOptions {
   /// radius); 1: one-point (centroid) quadrature for every pair (the default; measured on the
   /// hemisphere: 3 changes K33(0) by 4 % on 64 panels and makes the interior mode grow faster).
   int near_quadrature = 1;
+  /// A pair is near when the distance from the field point to the image (in z = 0) of the source
+  /// centroid is below near_ratio × the source panel's radius (largest centroid-to-corner distance).
   double near_ratio = 2.0;
   /// Adaptive panel integration of near pairs (off by default, see below): the source panel of a near pair
   /// is split, across its longer side, until every cell is at most near_resolution × a lower bound
@@ -69,6 +71,8 @@ struct HistoryOptions {
   /// default (BodyNonlinearOptions, which must follow this one) and the forces/motion pass-through
   /// move with it; tests/bem/test_near_pair_quadrature.cpp switches it on.
   bool near_adaptive = false;
+  /// Adaptive rule: the largest cell size as a fraction of a lower bound of the cell's distance
+  /// from the field point's image (see near_adaptive); must be > 0 when near_adaptive.
   double near_resolution = 0.5;
   /// The adaptive rule takes a near pair only when the source panel's longest side exceeds
   /// near_adaptive_threshold × near_resolution × a lower bound of its image distance from the field
@@ -123,6 +127,9 @@ bool kernel_table_pays_off(Index panels, int steps);
 /// body, for the pressure term −ρ(−U ∂φ/∂x) of a moving panel.
 class ConvolutionHistory {
  public:
+  /// A history of `panels` (kept by reference: they must outlive it); no lag is computed yet. Throws
+  /// ParameterError for an invalid option (Δt ≤ 0, steps < 1, g ≤ 0, U not finite, ...) and
+  /// ResourceError when bytes_required() + bytes_solver() exceed the memory budget.
   ConvolutionHistory(const BemPanels& panels, const HistoryOptions& options);
 
   /// C_n for lag L (1 ≤ L ≤ steps), computed on first use (N × sources). With single-precision
@@ -144,6 +151,7 @@ class ConvolutionHistory {
   [[nodiscard]] Index rows(MemoryKind kind) const noexcept {
     return kind == MemoryKind::potential ? panels_.source_count() : panels_.size();
   }
+  /// Number of source panels, body then lid (BemPanels::source_count()): the columns of every matrix.
   [[nodiscard]] Index sources() const noexcept { return panels_.source_count(); }
   /// Number of waterline segments the line integral uses (0 at zero speed or without a waterline).
   [[nodiscard]] Index waterline_segments() const noexcept { return static_cast<Index>(line_panel_.size()); }
@@ -155,6 +163,7 @@ class ConvolutionHistory {
   /// constructor refuses (seakeep::ResourceError, with the numbers and what would fit) a history
   /// whose bytes_required() + bytes_solver() exceed HistoryOptions::memory_budget_bytes.
   [[nodiscard]] std::size_t bytes_solver() const noexcept { return bytes_solver_; }
+  /// The options in use (kernel_table as last set by use_kernel_table()).
   [[nodiscard]] const HistoryOptions& options() const noexcept { return options_; }
   /// Switches to the tabulated kernel (owned by the caller) before any coefficient is computed;
   /// ParameterError once a lag has been computed (the history must not mix kernels).
@@ -212,6 +221,8 @@ struct MemorySums {
   Eigen::MatrixXd gradient_x;  ///< N × columns at forward speed (empty at U = 0)
 };
 
+/// Computes the memory sums (MemorySums) of a run step by step against a ConvolutionHistory:
+/// push() each step's source strengths σ^M, read sums() for the next step.
 class MemoryConvolution {
  public:
   /// Sums against `history` (kept by reference; it must outlive this) for `columns` right-hand

@@ -33,6 +33,7 @@
 
 namespace seakeep::bem {
 
+/// One complex amplitude per mode (surge, sway, heave, roll, pitch, yaw).
 using Vec6c = Eigen::Matrix<std::complex<double>, 6, 1>;
 
 /// The transient incident wave: a linear deep-water wave group with the amplitude spectrum
@@ -46,7 +47,7 @@ struct WavePacket {
   double peak_frequency = 0.0;  ///< ω_p [rad/s]
   double focus_time = 0.0;      ///< t0 [s]
   double heading = 0.0;         ///< β [rad]
-  double g = default_gravity;
+  double g = default_gravity;   ///< gravity of the deep-water dispersion k = ω²/g [m/s²]
   std::vector<double> omega;      ///< component frequencies [rad/s]
   std::vector<double> amplitude;  ///< component amplitudes a(ω_n) Δω [m]
   /// Elevation at the origin [m].
@@ -78,31 +79,33 @@ struct DiffractionOptions {
   /// Focus time t0 [s]; 0: the smallest t0 at which the packet is below 10⁻⁶ of its peak on the
   /// whole hull at t = 0: max(8.5/ω_p, 9 R ω_p/g), R the largest |x cos β + y sin β| on the hull.
   double focus_time = 0.0;
-  double g = default_gravity;
-  double rho = default_sea_water_density;
+  double g = default_gravity;                ///< gravitational acceleration [m/s²]
+  double rho = default_sea_water_density;    ///< water density [kg/m³]
   Vec3 reference = Vec3::Zero();  ///< point the moments refer to
+  /// Largest memory of the run [bytes] (HistoryOptions::memory_budget_bytes): a run over it is
+  /// refused with a ResourceError before the assembly.
   std::size_t memory_budget_bytes = std::size_t{4} << 30;
   bool allow_kernel_table = true;  ///< as RadiationOptions::allow_kernel_table
   LidOptions lid;                  ///< as RadiationOptions::lid
   int near_quadrature = 1;         ///< as RadiationOptions::near_quadrature
-  ProgressReporter progress;
+  ProgressReporter progress;  ///< optional: called with "diffraction" and the fraction of steps done
 };
 
 /// The record of a diffraction run: the incident elevation at the origin and the diffraction
 /// potential's moment Ψ_j(t) = Σ_i φ_i n_j,i a_i on the panels (the diffraction force is
 /// F_D = ρ dΨ/dt), with the panel data for the Froude–Krylov part.
 struct DiffractionRecord {
-  double dt = 0.0;
-  double rho = default_sea_water_density;
-  double g = default_gravity;
-  Vec3 reference = Vec3::Zero();
-  WavePacket packet;
+  double dt = 0.0;                         ///< time step Δt of the run [s]
+  double rho = default_sea_water_density;  ///< water density of the run [kg/m³]
+  double g = default_gravity;              ///< gravitational acceleration of the run [m/s²]
+  Vec3 reference = Vec3::Zero();           ///< point the moments and modes n_4..6 refer to [m]
+  WavePacket packet;                       ///< the incident wave packet of the run
   std::vector<double> elevation;  ///< η0(t_m), m = 0..M
   std::vector<Vec6> potential_moment;  ///< Ψ(t_m) [m⁵/s, m⁶/s]
   std::vector<Vec6> diffraction_force;  ///< F_D(t_m) = ρ dΨ/dt by second-order differences [N, N m]
   Points collocation;   ///< panel collocation points
   Eigen::MatrixXd modes;  ///< N × 6 generalised normals about `reference`
-  Eigen::VectorXd areas;
+  Eigen::VectorXd areas;  ///< N panel areas [m²]
 };
 
 /// Runs the diffraction problem with the wave packet through TransientSolver. Input errors
@@ -111,10 +114,10 @@ DiffractionRecord diffraction_run(const geometry::PanelMesh& wetted, const Diffr
 
 /// Excitation per unit wave amplitude at a list of frequencies, split in its parts.
 struct ExcitationCoefficients {
-  std::vector<double> omega;
-  double heading_deg = 0.0;
-  std::vector<Vec6c> total;
-  std::vector<Vec6c> froude_krylov;
+  std::vector<double> omega;         ///< frequencies ω [rad/s]
+  double heading_deg = 0.0;          ///< wave heading β [deg] (see the file comment)
+  std::vector<Vec6c> total;          ///< X_j(ω) = froude_krylov + diffraction, per ω [N/m, N m/m]
+  std::vector<Vec6c> froude_krylov;  ///< Froude–Krylov part X_FK,j(ω), per ω [N/m, N m/m]
   std::vector<Vec6c> diffraction;  ///< scattering part (diffraction run) or the Haskind term
   /// Relative packet amplitude at each ω (diffraction only; 1 for Haskind): the excitation is
   /// the ratio F̂/η̂0 and loses accuracy where this is small.

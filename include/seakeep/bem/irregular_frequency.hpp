@@ -51,8 +51,8 @@ struct RingRemovalOptions {
 
 /// What was found in one entry K_ij (i, j = 0..5) of an impulse response.
 struct InteriorRing {
-  int i = 0;
-  int j = 0;
+  int i = 0;                 ///< row of the entry: the force mode, 0..5
+  int j = 0;                 ///< column of the entry: the forced (velocity) mode, 0..5
   double omega = 0.0;        ///< ring frequency [rad/s]
   double growth = 0.0;       ///< γ [1/s] (positive: growing)
   double amplitude = 0.0;    ///< √(c² + d²) at t = 0, relative to max_t |K_ij(t)|

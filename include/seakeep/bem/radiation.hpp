@@ -37,10 +37,12 @@ enum class SpeedPressure {
 struct RadiationOptions {
   double dt = 0.0;        ///< time step [s]
   double duration = 0.0;  ///< length of the impulse response [s]
-  double g = default_gravity;
-  double rho = default_sea_water_density;
+  double g = default_gravity;              ///< gravitational acceleration [m/s²]
+  double rho = default_sea_water_density;  ///< water density [kg/m³]
   Vec3 reference = Vec3::Zero();                    ///< point the moments and rotations refer to
   std::array<bool, 6> modes{true, true, true, true, true, true};  ///< modes to force
+  /// Largest memory of the run [bytes] (HistoryOptions::memory_budget_bytes): a run over it is
+  /// refused with a ResourceError before the assembly.
   std::size_t memory_budget_bytes = std::size_t{4} << 30;
   ProgressReporter progress;                        ///< optional
   /// Use the tabulated kernel when it pays off (kernel_table_pays_off); false: always exact.
@@ -69,8 +71,8 @@ struct RadiationOptions {
 
 /// A∞ and K(t) at t_m = m Δt, m = 0..M; columns of modes not forced are zero.
 struct RadiationIrf {
-  double dt = 0.0;
-  Vec3 reference = Vec3::Zero();
+  double dt = 0.0;                ///< time step Δt of the samples K(t_m) [s]
+  Vec3 reference = Vec3::Zero();  ///< point the moments and rotations refer to [m]
   Mat6 added_mass_infinite = Mat6::Zero();  ///< A∞ [kg, kg m, kg m²]
   std::vector<Mat6> kernel;                 ///< K(t_m) [N/m, ...]
   double speed = 0.0;                       ///< forward speed U of the run [m/s]
@@ -78,16 +80,16 @@ struct RadiationIrf {
   /// impulsive potential's −U ∂φ/∂x pressure, a force
   /// −B∞ ẋ at speed (zero at U = 0), so F = −A∞ ẍ − B∞ ẋ − ∫ K ẋ dτ.
   Mat6 damping_infinite = Mat6::Zero();
-  std::array<bool, 6> modes{};
+  std::array<bool, 6> modes{};  ///< the modes forced in the run (the others' columns are zero)
   /// Recorded potentials (RadiationOptions::record_potentials; empty otherwise), body panels only:
   /// φ∞ (N × 6, the Rankine response to a unit velocity impulse, column k for mode k) and the
   /// memory part χ(t_m) (N × 6 for m = 0..M, χ(0) = 0); columns of modes not forced are zero.
   Eigen::MatrixXd potential_infinite;
-  std::vector<Eigen::MatrixXd> potential_memory;
+  std::vector<Eigen::MatrixXd> potential_memory;  ///< χ(t_m), m = 0..M, N × 6 each (see above)
   /// The panels the potentials live on: collocation points, unit normals (out of the body), areas.
   Points collocation;
-  Points normals;
-  Eigen::VectorXd areas;
+  Points normals;         ///< N × 3 unit normals, out of the body
+  Eigen::VectorXd areas;  ///< N panel areas [m²]
   double rho = default_sea_water_density;  ///< of the run [kg/m³]
   double g = default_gravity;              ///< of the run [m/s²]
 };
@@ -104,10 +106,12 @@ RadiationIrf radiation_irf(const geometry::PanelMesh& wetted, const RadiationOpt
 /// the responses to the velocity body condition alone; add_m_terms adds the Neumann–Kelvin
 /// m-terms.
 struct FrequencyCoefficients {
-  std::vector<double> omega;
-  std::vector<Mat6> added_mass;
-  std::vector<Mat6> damping;
+  std::vector<double> omega;     ///< frequencies ω [rad/s]
+  std::vector<Mat6> added_mass;  ///< A(ω), one per ω [kg, kg m, kg m²]
+  std::vector<Mat6> damping;     ///< B(ω), one per ω [kg/s, kg m/s, kg m²/s]
 };
+/// A(ω) and B(ω) of `irf` at the frequencies ω [rad/s], as described at FrequencyCoefficients;
+/// throws ParameterError for an ω that is not positive.
 FrequencyCoefficients frequency_coefficients(const RadiationIrf& irf, const std::vector<double>& omega);
 
 /// The Neumann–Kelvin coefficients at forward speed U from the velocity-impulse ones: the body

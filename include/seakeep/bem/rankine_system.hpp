@@ -61,7 +61,7 @@ struct BemPanels {
   Points collocation;     ///< N × 3 panel area centroids (seakeep::green::panel_centroid)
   Points normals;         ///< N × 3 unit normals, out of the body
   Eigen::VectorXd areas;  ///< N panel areas
-  geometry::PanelMesh mesh;
+  geometry::PanelMesh mesh;      ///< the body mesh, whole surface (a half mesh mirrored), row for row with collocation
   geometry::PanelMesh lid_mesh;  ///< the interior lid (no panels when none)
   Points lid_collocation;        ///< N_lid × 3 lid panel centroids (z = −lid_depth)
   Eigen::VectorXd lid_areas;     ///< N_lid lid panel areas

@@ -17,7 +17,9 @@ namespace seakeep::bem {
 /// The potential on the panels after a step: φ = impulsive + memory, with
 /// impulsive = P A⁻¹ v_n (the φ∞ response to the current normal velocity) and memory the rest.
 struct StepPotential {
-  Eigen::VectorXd impulsive;
+  Eigen::VectorXd impulsive;  ///< P A⁻¹ v_n on the body panels [m²/s]
+  /// φ − impulsive on the body panels: the memory sum of φ plus the Rankine response that cancels
+  /// the memory sum's ∂φ/∂n (eqs. 17–19) [m²/s].
   Eigen::VectorXd memory;
   Eigen::VectorXd sigma;  ///< source strengths σ^M on the body panels
   Eigen::VectorXd lid_sigma;  ///< source strengths σ^M on the interior-lid panels (empty without a lid)
@@ -32,6 +34,9 @@ struct StepPotential {
 /// v_n, φ and σ are on the body panels as without it.
 class TransientSolver {
  public:
+  /// Prepares the panels of `wetted` (whole surface below z = 0, normals out of the body; MeshError
+  /// naming a panel otherwise), the lid when HistoryOptions::lid asks for it, the history (its
+  /// ParameterError and ResourceError come before the O(N²) assembly) and the Rankine factorisation.
   TransientSolver(const geometry::PanelMesh& wetted, const HistoryOptions& options);
 
   /// Advances to t_M = M Δt (M = 0 for the first call) with the body-condition normal velocity
@@ -48,8 +53,11 @@ class TransientSolver {
   /// any speed (the Rankine part does not depend on U).
   [[nodiscard]] Eigen::VectorXd impulsive_gradient_x(const Eigen::VectorXd& normal_velocity) const;
 
+  /// Collocation data of the body panels (and of the lid, when there is one).
   [[nodiscard]] const BemPanels& panels() const noexcept { return panels_; }
+  /// Steps taken so far (M of the next step()).
   [[nodiscard]] int steps_taken() const noexcept { return steps_; }
+  /// The time step Δt [s] of the history.
   [[nodiscard]] double dt() const noexcept { return history_.options().dt; }
 
   /// Computes the memory coefficients of lags 1 … last_lag now (ConvolutionHistory::prefill).
