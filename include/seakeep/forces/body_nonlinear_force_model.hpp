@@ -56,11 +56,15 @@ struct BodyNonlinearModelOptions {
   /// rotated stream, exact rather than linearised);
   /// near_quadrature must be 1 (the centroid rule of the memory coefficients).
   PotentialModelOptions common;
-  KernelChoice kernel = KernelChoice::automatic;
+  KernelChoice kernel = KernelChoice::automatic;  ///< transient kernel of the memory sums
   /// Near-pair integration of the memory coefficients (bem::BodyNonlinearOptions::near_adaptive;
   /// default off, the level-1 rule).
   bool near_adaptive = false;
+  /// Adaptive rule: largest cell size as a fraction of a lower bound of its distance from the point's image
+  /// (bem::BodyNonlinearOptions::near_resolution).
   double near_resolution = 0.5;
+  /// Adaptive rule only for past panels wider than this × near_resolution × their image distance
+  /// (bem::BodyNonlinearOptions::near_adaptive_threshold; 0: every near pair).
   double near_adaptive_threshold = 4.0;
   /// Memory length T_mem [s] of the memory sums (bem::BodyNonlinearOptions::memory_length; +∞: all).
   double memory_length = std::numeric_limits<double>::infinity();
@@ -86,6 +90,8 @@ struct BodyNonlinearModelOptions {
 /// run (a DivergenceError: exit status 4).
 class BodyExactBreakdown final : public DivergenceError {
  public:
+  /// The breakdown at `time` [s], accepted step `step`, with the offending panels, a short cause
+  /// and the full message `what`.
   BodyExactBreakdown(double time, int step, std::vector<Index> panels, std::string cause, const std::string& what)
       : DivergenceError(time, step, what), panels_(std::move(panels)), cause_(std::move(cause)) {}
   /// Panels of the wetted mesh at that step where the cause was found.
@@ -100,9 +106,9 @@ class BodyExactBreakdown final : public DivergenceError {
 
 /// One accepted step's wetted mesh, for bounds over a run.
 struct WettedMeshRecord {
-  double t = 0.0;
-  Index panels = 0;
-  int triangles = 0;
+  double t = 0.0;                 ///< time of the accepted step [s]
+  Index panels = 0;               ///< panels of the wetted mesh (whole surface)
+  int triangles = 0;              ///< how many of them are triangles
   double max_aspect_ratio = 0.0;  ///< of the quadrilaterals (geometry::PanelisationInfo)
   double min_area = 0.0;          ///< [m²]
   double max_area = 0.0;          ///< [m²]
@@ -111,9 +117,9 @@ struct WettedMeshRecord {
   /// smallest ratio of mapped to original area, and the range of η_I over the wetted hull [m]
   /// (zero at level 3).
   double mapping_max_turn_deg = 0.0;
-  double mapping_min_area_ratio = 1.0;
-  double elevation_min = 0.0;
-  double elevation_max = 0.0;
+  double mapping_min_area_ratio = 1.0;  ///< level 4: smallest mapped / original panel area (see above)
+  double elevation_min = 0.0;     ///< level 4: lowest η_I over the wetted mesh's vertices [m]
+  double elevation_max = 0.0;     ///< level 4: highest η_I over the wetted mesh's vertices [m]
 };
 
 /// Wall-clock seconds by part, summed over the run, and counts.
@@ -124,9 +130,9 @@ struct BodyNonlinearProfile {
   double solve = 0.0;         ///< σ, φ, ∂φ/∂x and the six φ∞ of A∞
   double carry = 0.0;         ///< φ carried to body-fixed points, the rate of φ, the memory force
   double forces = 0.0;        ///< evaluate(): Froude–Krylov, hydrostatics, impulsive pressures
-  int accepts = 0;
-  int evaluations = 0;
-  std::size_t kernel_evaluations = 0;
+  int accepts = 0;                      ///< accepted steps
+  int evaluations = 0;                  ///< evaluate() calls
+  std::size_t kernel_evaluations = 0;   ///< transient-kernel evaluations of the memory sums
   /// Collocation points that were dry at an earlier step whose φ was carried (φ taken as 0 there;
   /// continued under DryPointRule::continued).
   int dry_carried = 0;
@@ -162,15 +168,21 @@ struct BodyNonlinearProfile {
 /// above (non-zero at zero speed when Ω ≠ 0).
 class BodyNonlinearForceModel final : public ForceModel {
  public:
+  /// Builds the mean wetted mesh (A∞ and restoring until the first accept), the fine to-deck mesh
+  /// and the solver. Throws ParameterError for an invalid option (no hull, near_quadrature ≠ 1,
+  /// carry_neighbours outside 3..32, mapping_max_turn_deg outside (0, 180], a wave built with
+  /// another g or ρ, a mass that does not float at ξ = 0, ...).
   explicit BodyNonlinearForceModel(const BodyNonlinearModelOptions& options);
   ~BodyNonlinearForceModel() override;
 
+  /// Level::body_exact with options.body_exact, else Level::body_nonlinear.
   [[nodiscard]] Level level() const noexcept override {
     return options_.body_exact ? Level::body_exact : Level::body_nonlinear;
   }
   /// A∞ of the last accepted step's mesh about its G (of the mean mesh before the first accept).
   [[nodiscard]] const Mat6& impulsive_added_mass() const noexcept override { return added_mass_; }
   [[nodiscard]] const Mat6& restoring() const noexcept override { return restoring_; }
+  /// The options' Δt [s].
   [[nodiscard]] double dt() const noexcept override { return dt_; }
   [[nodiscard]] ForceBreakdown evaluate(const BodyState& state) const override;
   void accept(const BodyState& state) override;
@@ -195,11 +207,16 @@ class BodyNonlinearForceModel final : public ForceModel {
   [[nodiscard]] const geometry::PanelMesh& wetted_mesh() const noexcept { return body_.mesh; }
   /// The mesh φ is solved on: the wetted mesh at level 3, its map to z = 0 at level 4.
   [[nodiscard]] const geometry::PanelMesh& solved_mesh() const noexcept { return solver_.panels().mesh; }
+  /// Number of fine panels of the to-deck mesh of the exact Froude–Krylov and hydrostatics.
   [[nodiscard]] Index fine_panels() const noexcept { return fine_.panel_count(); }
+  /// The generalised force at rest in calm water (exact hydrostatics + weight) that is subtracted
+  /// so that ξ = 0 is the equilibrium [N, N m].
   [[nodiscard]] const Vec6& rest_residual() const noexcept { return rest_residual_; }
   /// One record per accepted step.
   [[nodiscard]] const std::vector<WettedMeshRecord>& meshes() const noexcept { return meshes_; }
+  /// Wall-clock seconds by part and counts so far (the solver's timings and kernel evaluations included).
   [[nodiscard]] BodyNonlinearProfile profile() const;
+  /// The level-3 solver: its past surfaces, current mesh, kernel evaluations and timings.
   [[nodiscard]] const bem::BodyNonlinearSolver& solver() const noexcept { return solver_; }
 
  private:

@@ -48,8 +48,8 @@ Mat3 inertia_from_radii(double mass, const Vec3& radii);
 /// positive bow down) and the rigid-body velocity (v_G, Ω), both in the earth frame.
 /// At level 1 (small motions) Ω = dΘ/dt.
 struct BodyState {
-  double t = 0.0;
-  Vec6 displacement = Vec6::Zero();
+  double t = 0.0;                    ///< time [s]
+  Vec6 displacement = Vec6::Zero();  ///< ξ: surge, sway, heave of G [m], roll, pitch, yaw [rad]
   Vec6 velocity = Vec6::Zero();  ///< (v_G, Ω) earth frame
 };
 
@@ -69,6 +69,7 @@ struct ForceBreakdown {
   /// translation, B∞ ẋ, the m-terms and diffraction) plus the m-term rate's ρ ∬ P A⁻¹ U(θ̇ n_z −
   /// ψ̇ n_y) n dS; its memory part is in `memory`. Zero at U = 0.
   Vec6 forward_speed = Vec6::Zero();
+  /// The sum of all parts [N, N m]: the right-hand side F of (M + A∞) a = F.
   [[nodiscard]] Vec6 total() const {
     return froude_krylov + hydrostatic + diffraction_impulsive + memory + forward_speed;
   }
@@ -100,11 +101,13 @@ struct PanelPotential {
 class ForceModel {
  public:
   virtual ~ForceModel() = default;
+  /// The computation level the model implements (Singh & Sen 2007 §2).
   [[nodiscard]] virtual Level level() const noexcept = 0;
   /// A∞ about the mean G, earth axes, that the integrator puts on the left-hand side.
   [[nodiscard]] virtual const Mat6& impulsive_added_mass() const noexcept = 0;
   /// The linear restoring matrix about G (F = −C ξ) of the mean hull, for bounds and predictions.
   [[nodiscard]] virtual const Mat6& restoring() const noexcept = 0;
+  /// The fixed time step Δt [s] between accepts, which the integrator must use.
   [[nodiscard]] virtual double dt() const noexcept = 0;
   /// Forces at a trial state with t in [t_M, t_M + Δt]; no side effects.
   [[nodiscard]] virtual ForceBreakdown evaluate(const BodyState& state) const = 0;
@@ -127,7 +130,9 @@ class ForceModel {
 
  protected:
   ForceModel() = default;
+  /// Copy for derived classes only (protected: no slicing through the interface).
   ForceModel(const ForceModel&) = default;
+  /// Assignment for derived classes only (protected: no slicing through the interface).
   ForceModel& operator=(const ForceModel&) = default;
 };
 

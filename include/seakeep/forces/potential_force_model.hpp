@@ -17,18 +17,20 @@ namespace seakeep::forces {
 /// What a level-1/2 model needs.
 struct PotentialModelOptions {
   Level level = Level::linear;                 ///< linear or froude_krylov
-  geometry::HullPtr hull;
+  geometry::HullPtr hull;                      ///< hull surface, hull frame (required)
   MassProperties mass;                         ///< mass, G (hull frame), inertia
   std::shared_ptr<const waves::IncidentWave> wave;  ///< null: calm water
   double dt = 0.0;                             ///< Δt [s]
   int steps = 0;                               ///< number of steps of the run (history length)
-  double g = default_gravity;
-  double rho = default_sea_water_density;
+  double g = default_gravity;                  ///< gravitational acceleration [m/s²]; must equal the wave's
+  double rho = default_sea_water_density;      ///< water density [kg/m³]; must equal the wave's
   geometry::PanelisationOptions wetted_mesh{}; ///< mean wetted mesh for φ (and level-1 forces)
   geometry::PanelisationOptions fk_mesh{};     ///< level 2: base to-deck mesh
   /// Sub-panels per side of each panel for the Froude–Krylov quadrature: of the to-deck mesh at
   /// level 2, of the mean wetted mesh at level 1.
   int fk_subdivision = 4;
+  /// Largest memory of the run [bytes]: the cached history and solver (bem::HistoryOptions), at
+  /// level 3 the past surfaces (bem::BodyNonlinearOptions); over it: ResourceError.
   std::size_t memory_budget_bytes = std::size_t{4} << 30;
   /// Precision of the cached memory coefficients (bem::HistoryOptions::storage; single: half the memory).
   bem::CoefficientStorage history_storage = bem::CoefficientStorage::double_precision;
@@ -78,12 +80,18 @@ struct PotentialModelOptions {
 /// the diffraction term the rate of u_I·n following the panel, ∂u_I/∂t + U ∂u_I/∂x.
 class PotentialForceModel final : public ForceModel {
  public:
+  /// Builds the mean wetted mesh, the transient solver and (level 2) the fine to-deck mesh. Throws
+  /// ParameterError for an invalid option (level not 1–2, no hull, Δt ≤ 0, a wave built with
+  /// another g or ρ, at level 2 a mass that does not float at ξ = 0, ...) and ResourceError over
+  /// the memory budget.
   explicit PotentialForceModel(const PotentialModelOptions& options);
   ~PotentialForceModel() override;
 
+  /// Level::linear or Level::froude_krylov, as in the options.
   [[nodiscard]] Level level() const noexcept override { return level_; }
   [[nodiscard]] const Mat6& impulsive_added_mass() const noexcept override { return added_mass_; }
   [[nodiscard]] const Mat6& restoring() const noexcept override { return restoring_; }
+  /// The options' Δt [s].
   [[nodiscard]] double dt() const noexcept override { return dt_; }
   [[nodiscard]] ForceBreakdown evaluate(const BodyState& state) const override;
   void accept(const BodyState& state) override;

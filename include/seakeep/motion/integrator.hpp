@@ -53,6 +53,7 @@ class Integrator {
   ///  - RK4's stability interval on the imaginary axis is 2√2; bound 2.5.
   /// The margins cover A(ω) < A∞ and the explicit memory term.
   [[nodiscard]] virtual double stability_limit() const noexcept = 0;
+  /// Which scheme this is.
   [[nodiscard]] virtual IntegratorKind kind() const noexcept = 0;
 };
 

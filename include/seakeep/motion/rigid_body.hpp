@@ -22,6 +22,8 @@ Mat3 euler_rate_matrix(const Vec3& angles);
 /// ξ_k = w_k = 0: the equations are solved for the free block of M + A∞ only.
 class RigidBodySystem final : public DynamicSystem {
  public:
+  /// The body under `model` (kept by reference: it must outlive the system) with `mass`; DOFs with
+  /// free_dofs false stay frozen; small_motion: the level-1 equations. ParameterError for mass ≤ 0.
   RigidBodySystem(forces::ForceModel& model, const forces::MassProperties& mass,
                   const std::array<bool, 6>& free_dofs, bool small_motion);
 
@@ -37,6 +39,7 @@ class RigidBodySystem final : public DynamicSystem {
   [[nodiscard]] Vec6 displacement_rate(const Eigen::VectorXd& y) const;
   /// Forces and dw/dt at the last accepted state.
   [[nodiscard]] const forces::ForceBreakdown& accepted_forces() const noexcept { return accepted_forces_; }
+  /// dw/dt = d(v_G, Ω)/dt at the last accepted state, earth frame [m/s², rad/s²] (0 for frozen DOFs).
   [[nodiscard]] const Vec6& accepted_acceleration() const noexcept { return accepted_acceleration_; }
 
  private:

@@ -50,12 +50,12 @@ struct SimulationSetup {
   bool m_terms = true;
   /// Incident wave; null: calm water (free decay from initial_displacement / initial_velocity).
   std::shared_ptr<const waves::IncidentWave> wave;
-  forces::Level level = forces::Level::linear;
+  forces::Level level = forces::Level::linear;  ///< computation level 1–4 (default 1, linear)
   double dt = 0.0;                             ///< time step Δt [s], > 0 and within the integrator's bound
   double duration = 0.0;                       ///< simulated time [s]
   /// Free degrees of freedom (surge, sway, heave, roll, pitch, yaw); default heave and pitch.
   std::array<bool, 6> free_dofs{false, false, true, false, true, false};
-  IntegratorKind integrator = IntegratorKind::rk4;
+  IntegratorKind integrator = IntegratorKind::rk4;  ///< time integrator (default RK4)
   Vec6 initial_displacement = Vec6::Zero();    ///< ξ(0) (free DOFs only; frozen ones stay 0)
   Vec6 initial_velocity = Vec6::Zero();        ///< dξ/dt(0)
   /// Mesh of the mean wetted hull on which φ is solved (levels 1–2); at level 3 the panelisation of
@@ -65,9 +65,9 @@ struct SimulationSetup {
   /// panel is split fk_subdivision × fk_subdivision times (level 1 uses the same split of the mean
   /// wetted mesh for its Froude–Krylov quadrature).
   geometry::PanelisationOptions fk_mesh{};
-  int fk_subdivision = 4;
-  double g = default_gravity;
-  double rho = default_sea_water_density;
+  int fk_subdivision = 4;                      ///< sub-panels per panel side (1..16), see fk_mesh
+  double g = default_gravity;                  ///< gravitational acceleration [m/s²]; must equal the wave's
+  double rho = default_sea_water_density;      ///< water density [kg/m³]; must equal the wave's
   /// Memory the run may take [bytes]: the cached convolution history, the influence matrices and the
   /// memory sum (levels 1–2; bem::ConvolutionHistory::bytes_solver()), or the level-3 history; a run
   /// over it is refused by check_setup() with a seakeep::ResourceError, before the assembly.
@@ -96,12 +96,12 @@ struct SimulationSetup {
   /// exceeds `watchdog_angle` [rad] (default 1 rad ≈ 57°), or when the state or the forces stop
   /// being finite. Non-positive values: the default.
   double watchdog_translation = 0.0;
-  double watchdog_angle = 0.0;
+  double watchdog_angle = 0.0;  ///< bound on roll, pitch, yaw [rad], see above (≤ 0: 1 rad)
 };
 
 /// One output sample at t = M Δt.
 struct TimeSample {
-  double t = 0.0;
+  double t = 0.0;                    ///< time t = M Δt [s]
   Vec6 displacement = Vec6::Zero();  ///< ξ
   Vec6 velocity = Vec6::Zero();      ///< dξ/dt
   forces::ForceBreakdown forces;     ///< generalised forces about G at (t, ξ, dξ/dt), excluding −A∞ ξ̈
@@ -113,25 +113,27 @@ struct TimeSample {
 
 /// What the run derived from the setup, for reports and checks.
 struct SimulationInfo {
-  forces::MassProperties mass_properties;
+  forces::MassProperties mass_properties;   ///< mass, G and inertia of the run (defaults filled in)
   Mat6 added_mass_infinite = Mat6::Zero();  ///< A∞ about G [kg, kg m, kg m²]
   Mat6 restoring = Mat6::Zero();            ///< linear C about G (F = −C ξ)
   double displaced_mass = 0.0;              ///< ρ∇ of the mean wetted mesh [kg]
   double omega_max = 0.0;                   ///< largest ω of C v = ω² (M + A∞) v over the free DOFs
   double dt_limit = 0.0;                    ///< the integrator's bound on Δt for that ω
-  Index wetted_panels = 0;
+  Index wetted_panels = 0;                  ///< panels of the mean wetted mesh (whole surface)
   Index fk_panels = 0;                      ///< fine panels (level 2; 0 at level 1)
-  int steps = 0;
+  int steps = 0;                            ///< number of time steps, duration / Δt rounded
 };
 
+/// What simulate() returns: the derived setup, the time samples and, at levels 3–4, the cost and
+/// the mesh of every accepted step.
 struct SimulationResult {
-  SimulationInfo info;
+  SimulationInfo info;  ///< what check_setup() derives from the setup
   /// Level 1: samples at which the bow or stern keel was out of the water (linear theory carried on).
   int emerged_samples = 0;
   std::vector<TimeSample> samples;  ///< t = 0, Δt, ..., steps Δt
   /// Level 3: the cost of the run by part and the wetted mesh of every accepted step (empty otherwise).
   forces::BodyNonlinearProfile level3_profile;
-  std::vector<forces::WettedMeshRecord> wetted_meshes;
+  std::vector<forces::WettedMeshRecord> wetted_meshes;  ///< levels 3–4: one per accepted step (else empty)
   /// Stopped on RunControl::stop_requested before the end (samples up to the stop step).
   bool interrupted = false;
   /// The step a resumed run continued after (0 for a run from t = 0): samples start at the step after it.
