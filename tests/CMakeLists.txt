@@ -16,8 +16,8 @@ target_compile_definitions(seakeep_test_main PUBLIC
 # SEAKEEP_TEST_SPEC: a Catch2 test spec that picks the test cases CTest registers from every Catch2
 # executable; empty registers all. The sanitizer CI run (scripts/ci_sanitize.sh) sets "~[heavy]~[.]"
 # (a spec of exclusions alone would also pick the hidden [.] cases):
-# the test cases tagged [heavy] take over 1.5 s each in release (CTestCostData.txt of the release
-# suite, 2-core machine, 2026-12-14) and 10-20 times that instrumented (docs/robustness.md).
+# the test cases tagged [heavy] take over 1.5 s each in release (the release suite's ctest times,
+# 2-core machine, 2026-12-14) and 4-20 times that instrumented (docs/robustness.md).
 set(SEAKEEP_TEST_SPEC "" CACHE STRING "Catch2 test spec of the test cases CTest registers (empty: all; e.g. ~[heavy])")
 set(seakeep_test_spec)
 if(SEAKEEP_TEST_SPEC)
@@ -30,6 +30,9 @@ function(seakeep_add_test_dir dir)
     return()
   endif()
   add_executable(test_${dir} ${sources})
+  # Never a unity build (the sanitize preset makes one of each library): the test files of a folder
+  # each keep their own file-local helpers, often under the same names.
+  set_target_properties(test_${dir} PROPERTIES UNITY_BUILD OFF)
   target_link_libraries(test_${dir} PRIVATE seakeep_test_main ${ARGN})
   seakeep_set_warnings(test_${dir})
   catch_discover_tests(test_${dir} ${seakeep_test_spec} TEST_PREFIX "${dir}: " PROPERTIES LABELS ${dir})
@@ -52,5 +55,6 @@ if(TARGET seakeep_cli)
   add_subdirectory(cli)
 endif()
 add_subdirectory(architecture)
+add_subdirectory(docs)
 add_subdirectory(package)
 add_subdirectory(scripts)

@@ -31,8 +31,8 @@ const std::vector<CaseKey>& case_keys() {
       {"", "nonlinear", "table", "", "", "", "", "[nonlinear]: options of levels 3 and 4 (optional; levels 1–2 ignore it)"},
 
       {"hull", "name", "string", "", "\"wigley\"", "",
-       "wigley, wigley-parabolic, s175, hemisphere:radius=R, cylinder:radius=R,draft=T (checked by the run; mesh "
-       "files and offsets tables are refused by `run`)",
+       "wigley, wigley-parabolic, s175, hemisphere:radius=R, cylinder:radius=R,draft=T (checked by the run; a mesh "
+       "file or an offsets table is refused by `run`, naming the valid hulls)",
        "the hull surface (the same names as the HULL argument of the other commands)"},
       {"hull", "panels_length", "integer", "", "40", "", "≥ 2", "panels along the length of the mean wetted hull (per side)"},
       {"hull", "panels_girth", "integer", "", "10", "", "≥ 1",

@@ -15,7 +15,7 @@ namespace seakeep::io {
 
 /// The wave of a case.
 struct WaveSpec {
-  std::string type = "regular";  ///< "regular", "ittc", "jonswap", or "none" (calm water)
+  std::string type = "regular";  ///< "regular", "fenton", "ittc", "jonswap", or "none" (calm water)
   // regular
   std::optional<double> length_ratio;  ///< λ/L
   std::optional<double> length;        ///< λ [m]

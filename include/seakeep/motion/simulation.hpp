@@ -131,7 +131,7 @@ struct SimulationResult {
   /// Level 1: samples at which the bow or stern keel was out of the water (linear theory carried on).
   int emerged_samples = 0;
   std::vector<TimeSample> samples;  ///< t = 0, Δt, ..., steps Δt
-  /// Level 3: the cost of the run by part and the wetted mesh of every accepted step (empty otherwise).
+  /// Levels 3–4: the cost of the run by part and the wetted mesh of every accepted step (empty otherwise).
   forces::BodyNonlinearProfile level3_profile;
   std::vector<forces::WettedMeshRecord> wetted_meshes;  ///< levels 3–4: one per accepted step (else empty)
   /// Stopped on RunControl::stop_requested before the end (samples up to the stop step).
@@ -166,7 +166,7 @@ struct RunControl {
 
 /// Checks the setup and derives what the run needs, without running it (throws ParameterError
 /// naming the value: Δt ≤ 0 or beyond the integrator's stability bound, duration, a speed that is
-/// not finite, level 4, a level-1 wave deeper than the keel at the bow or stern, ...).
+/// not finite, a level-1 wave deeper than the keel at the bow or stern, ...).
 SimulationInfo check_setup(const SimulationSetup& setup);
 
 /// Runs the simulation; calls `on_sample` for t = 0 and after every step.
