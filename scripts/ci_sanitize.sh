@@ -7,8 +7,9 @@
 #
 # In CI (the default) every layer and the command line are built instrumented and every Catch2 test
 # case runs except the hidden ones and those tagged [heavy] (SEAKEEP_TEST_SPEC="~[heavy]~[.]": the
-# cases of bem, forces, motion, cli and validation that take over 1.5 s each in release, 7-22 times that
-# instrumented; the lighter cases run the same code paths on smaller meshes and shorter records). Left out of CI: the
+# cases of geometry, bem, forces, motion, cli and validation that take over 1.5 s each in release, 4-22
+# times that instrumented; the lighter cases run the same code paths on smaller meshes and shorter
+# records). The libraries are unity builds (the preset; one translation unit each). Left out of CI: the
 # [heavy] cases, the example smoke tests, the packaging tests (a fresh CMake build of the project)
 # and the Python script tests. The same build directory also holds the libFuzzer targets
 # (SEAKEEP_FUZZ=ON adds coverage instrumentation), so that scripts/ci_fuzz.sh can reuse its libraries

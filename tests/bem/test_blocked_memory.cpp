@@ -192,7 +192,7 @@ TEST_CASE("Blocked memory sum: the re-compute history gives the cached results",
   CHECK(worst_of_run(recomputed, cached) <= 1e-12);
 }
 
-TEST_CASE("Single-precision coefficient storage: memory halved, error within its stated bound", "[bem][blocked][float]") {
+TEST_CASE("Single-precision coefficient storage: memory halved, error within its stated bound", "[bem][blocked][float][heavy]") {
   const bool moving = GENERATE(false, true);
   bem::HistoryOptions opt;
   opt.kernel_table = table();

@@ -4,6 +4,7 @@
 file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 if(sources)
   add_executable(test_cli ${sources})
+  set_target_properties(test_cli PROPERTIES UNITY_BUILD OFF)  # file-local helpers share names (tests/CMakeLists.txt)
   target_link_libraries(test_cli PRIVATE seakeep_test_main seakeep_cli_commands)
   target_compile_definitions(test_cli PRIVATE SEAKEEP_CLI_EXE="$<TARGET_FILE:seakeep_cli>")
   # test_determinism.cpp sets the OpenMP thread count in process.

@@ -412,7 +412,7 @@ TEST_CASE("run at level 4 (body exact) writes the re-panelised and mapped mesh b
   CHECK(std::stod(r[1].str()) > 1.0);
 }
 
-TEST_CASE("run on a stderr that is not a terminal prints no bar, only the opening and summary lines", "[cli]") {
+TEST_CASE("run on a stderr that is not a terminal prints no bar, only the opening and summary lines", "[cli][heavy]") {
   const fs::path dir = fresh_dir("quiet");
   REQUIRE(run_tiny(dir, "") == 0);
   const std::string plain = read_text(dir / "stderr.txt");

@@ -180,7 +180,7 @@ TEST_CASE("sweep: 1 and 2 jobs give a byte-identical sweep.csv, a failing case i
   fs::remove_all(dir);
 }
 
-TEST_CASE("sweep: a sweep killed midway resumes, skipping the finished cases, to the same sweep.csv", "[cli][sweep]") {
+TEST_CASE("sweep: a sweep killed midway resumes, skipping the finished cases, to the same sweep.csv", "[cli][sweep][heavy]") {
   const fs::path dir = setup("resume");
   CHECK(sweep(dir, "reference", "--jobs 2") == 5);
   const std::string reference = slurp(dir / "reference" / "sweep.csv");

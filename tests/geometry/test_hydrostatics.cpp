@@ -67,7 +67,7 @@ TEST_CASE("Restoring matrix equals minus the derivative of the exact hydrostatic
   }
 }
 
-TEST_CASE("Equilibrium: a shifted centre of gravity trims the hull until B is below G", "[hydrostatics]") {
+TEST_CASE("Equilibrium: a shifted centre of gravity trims the hull until B is below G", "[hydrostatics][heavy]") {
   const WigleyHull hull;
   const PanelisationOptions opts{40, 12};
   const Hydrostatics h0 = compute_hydrostatics(panelise_wetted(hull, opts));
