@@ -9,4 +9,7 @@ add_test(NAME "package: add_subdirectory"
   COMMAND ${CMAKE_COMMAND} -DMODE=subdirectory -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
           -DWORK=${work}/subdir_mode -DGENERATOR=${CMAKE_GENERATOR} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties("package: find_package after install" "package: add_subdirectory"
-  PROPERTIES LABELS package TIMEOUT 900)
+  PROPERTIES LABELS package TIMEOUT 900
+  # Started first in a fresh build directory (no ctest timings yet): each compiles seakeep, 1-2 min,
+  # and as the last tests to start they left one core idle at the end of the suite.
+  COST 1000)
