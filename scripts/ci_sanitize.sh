@@ -14,8 +14,9 @@
 # and the Python script tests. The same build directory also holds the libFuzzer targets
 # (SEAKEEP_FUZZ=ON adds coverage instrumentation), so that scripts/ci_fuzz.sh can reuse its libraries
 # (SEAKEEP_FUZZ_BUILD=build-asan) instead of compiling them a second time.
-# SEAKEEP_SANITIZE_ALL=1 registers every test case and builds the examples too (a longer, off-CI check;
-# docs/robustness.md has its estimated cost). Extra arguments go to ctest.
+# SEAKEEP_SANITIZE_ALL=1 registers every test case and builds the examples too (a longer, off-CI check);
+# SEAKEEP_SANITIZE_HEAVY=1 registers only the [heavy] cases, the ones CI leaves out (docs/robustness.md
+# has the cost of both). Extra arguments go to ctest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -33,16 +34,25 @@ fi
 if [[ ${SEAKEEP_SANITIZE_ALL:-0} == 1 ]]; then
   options=(-DSEAKEEP_TEST_SPEC= -DSEAKEEP_BUILD_EXAMPLES=ON)
   selection=()
+elif [[ ${SEAKEEP_SANITIZE_HEAVY:-0} == 1 ]]; then
+  # The complement of CI's selection among the Catch2 cases: only the [heavy] ones.
+  options=("-DSEAKEEP_TEST_SPEC=[heavy]~[.]" -DSEAKEEP_BUILD_EXAMPLES=OFF)
+  selection=(-LE '^(package|scripts|docs|architecture)$')
 else
   options=("-DSEAKEEP_TEST_SPEC=~[heavy]~[.]" -DSEAKEEP_BUILD_EXAMPLES=OFF)
   selection=(-LE '^(package|scripts)$')
 fi
-cmake --preset sanitize -B "$build" -DSEAKEEP_FUZZ=ON "${options[@]}" >/dev/null
+# The mpirun test of `seakeep sweep` launches its ranks through scripts/mpiexec_sanitize.sh (full
+# unwinding on malloc, so that scripts/lsan_openmpi.supp can match Open MPI's own leaks).
+cmake --preset sanitize -B "$build" -DSEAKEEP_FUZZ=ON "-DMPIEXEC_EXECUTABLE=$PWD/scripts/mpiexec_sanitize.sh" \
+  "${options[@]}" >/dev/null
 cmake --build "$build" -j 2
 echo "ci_sanitize: build $((SECONDS - start)) s" >&2
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+# Open MPI's allocations that it keeps until exit (the file says which); nothing of seakeep's.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan_openmpi.supp}
 # The packaging tests (SEAKEEP_SANITIZE_ALL=1) build examples/consumer with a fresh CMake;
 # CXX and CXXFLAGS make that build use the same compiler and sanitizers, so it links against the
 # instrumented libraries.

@@ -347,6 +347,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
   setup.wetted_mesh = {c.panels_length, c.panels_girth};
   setup.fk_mesh = {c.panels_length, 2 * c.panels_girth};
   setup.fk_subdivision = c.fk_subdivision;
+  setup.near_adaptive = c.near_pairs == "adaptive";
   setup.g = c.g;
   setup.rho = c.rho;
   SEAKEEP_VERIFY(args.vtk_every >= 0, "--vtk-every {}: give a number of steps ≥ 1 (0: no VTK output)", args.vtk_every);

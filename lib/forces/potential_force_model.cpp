@@ -54,6 +54,7 @@ PotentialForceModel::PotentialForceModel(const PotentialModelOptions& options)
   history.speed = speed_;
   history.waterline_integral = options.waterline_integral;
   history.near_quadrature = options.near_quadrature;
+  history.near_adaptive = options.near_adaptive;
   solver_ = std::make_unique<bem::TransientSolver>(wetted_, history);
   const bem::BemPanels& panels = solver_->panels();
   modes_ = bem::mode_normals(panels, cog);

@@ -39,6 +39,8 @@ const std::vector<CaseKey>& case_keys() {
        "panels along the girth of the mean wetted hull (per side); the level-2 to-deck mesh uses twice this"},
       {"hull", "fk_subdivision", "integer", "", "4", "", "1 to 16",
        "each panel is split n × n for the Froude–Krylov and hydrostatic quadrature"},
+      {"hull", "near_pairs", "string", "", "\"centroid\"", "", "centroid, adaptive",
+       "quadrature of the memory coefficients of near panel pairs, at every level: centroid (one point) or adaptive (the source panel split until its cells are small against their distance from the field point's image; bem::HistoryOptions::near_adaptive; 1.9× the kernel evaluations on the S175's 160 panels; docs/validation.md, the S175 at zero speed)"},
 
       {"loading", "mass", "number", "kg", "", "ρ∇ of the mean wetted mesh (floating at rest)", "> 0", "body mass"},
       {"loading", "cog", "array of 3 numbers", "m", "", "(LCB, 0, 0) on the waterline; s175: its data file's LCG, VCG",
@@ -275,6 +277,7 @@ Case interpret(toml::table& root, const std::string& source, const std::vector<s
   if (auto v = r.integer("hull", "panels_length")) c.panels_length = static_cast<int>(*v);
   if (auto v = r.integer("hull", "panels_girth")) c.panels_girth = static_cast<int>(*v);
   if (auto v = r.integer("hull", "fk_subdivision")) c.fk_subdivision = static_cast<int>(*v);
+  if (auto v = r.string("hull", "near_pairs", {"centroid", "adaptive"})) c.near_pairs = *v;
   if (c.panels_length < 2 || c.panels_girth < 1 || c.fk_subdivision < 1 || c.fk_subdivision > 16) {
     r.fail(r.node("hull", "name"), "hull: panels_length ≥ 2, panels_girth ≥ 1 and 1 ≤ fk_subdivision ≤ 16 are valid");
   }

@@ -158,6 +158,7 @@ Prepared prepare(const SimulationSetup& s) {
   o.steady_disturbance = s.steady_disturbance;
   o.m_terms = s.m_terms;
   o.near_quadrature = s.near_quadrature;
+  o.near_adaptive = s.near_adaptive;
 
   Prepared p;
   p.ends = hull_ends(mean);
@@ -202,6 +203,7 @@ Prepared prepare(const SimulationSetup& s) {
     o3.body_exact = s.level == forces::Level::body_exact;
     o3.memory_length = s.memory_length;
     o3.dry_points = s.dry_points;
+    o3.near_adaptive = s.near_adaptive;
     auto model = std::make_unique<forces::BodyNonlinearForceModel>(o3);
     p.level3 = model.get();
     fine_panels = model->fine_panels();

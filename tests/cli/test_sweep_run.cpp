@@ -248,8 +248,9 @@ TEST_CASE("sweep: mpirun with 1, 2 and 4 ranks gives the same sweep.csv as a loc
     const std::string out = "ranks" + std::to_string(ranks);
     const std::string launcher = std::string("\"") + SEAKEEP_TEST_MPIEXEC + "\" --oversubscribe --allow-run-as-root -n " +
                                  std::to_string(ranks);
-    CHECK(sweep(dir, out, "", launcher) == 5);
+    const int status = sweep(dir, out, "", launcher);
     INFO(slurp(dir / (out + ".log")));
+    CHECK(status == 5);
     CHECK(slurp(dir / out / "sweep.csv") == local);
     const std::string log = slurp(dir / (out + ".log"));
     CHECK_THAT(log, Catch::Contains("5 cases: 4 finished"));

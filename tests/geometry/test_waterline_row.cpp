@@ -83,7 +83,7 @@ void check_mesh(const PanelMesh& wet, const SurfaceElevation& eta, RowStats* s) 
 }  // namespace
 
 TEST_CASE("Re-panelised Wigley: no transition triangle in the waterline row, waterline collocation points at least 0.35 of the panel height deep",
-          "[panelise][level3][level4]") {
+          "[panelise][level3][level4][heavy]") {
   const WigleyHull hull;
   // The fig06 runs' mesh (16 × 4 per side) and the 400-panel benchmark's (25 × 8).
   for (const PanelisationOptions options : {PanelisationOptions{16, 4}, PanelisationOptions{25, 8}}) {

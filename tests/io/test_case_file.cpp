@@ -81,6 +81,13 @@ TEST_CASE("Case-file errors name the file, the line and the key", "[io]") {
   CHECK_THAT(error_of(bad_dof), Catch::Contains("'pich' is not a degree of freedom"));
 }
 
+TEST_CASE("hull.near_pairs: the near-pair rule of the memory coefficients, centroid by default, checked", "[io]") {
+  CHECK(io::parse_case(wigley_case, "case.toml").near_pairs == "centroid");
+  CHECK(io::parse_case(wigley_case, "case.toml", {"hull.near_pairs=\"adaptive\""}).near_pairs == "adaptive");
+  CHECK_THAT(error_of(wigley_case, {"hull.near_pairs=\"gauss\""}),
+             Catch::Contains("hull.near_pairs = 'gauss' is not valid; valid values: adaptive, centroid"));
+}
+
 TEST_CASE("[nonlinear]: the memory length and the dry-point rule of levels 3-4, checked", "[io]") {
   const io::Case plain = io::parse_case(wigley_case, "case.toml");
   CHECK_FALSE(plain.memory_length.has_value());  // the whole history

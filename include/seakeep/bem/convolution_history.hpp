@@ -67,9 +67,9 @@ struct HistoryOptions {
   /// The S175 still carries a slower spurious mode on that panel (docs/validation.md, "The S175 at
   /// zero speed"), so the rule alone does not make that case usable. Cost: 4–15 % more kernel
   /// evaluations (Wigley 480, S175 700 panels), 1.9× on the S175's 160 panels. Off by default
-  /// (false: near_quadrature for every near pair, bit for bit as before) until the level-3 solver's
-  /// default (BodyNonlinearOptions, which must follow this one) and the forces/motion pass-through
-  /// move with it; tests/bem/test_near_pair_quadrature.cpp switches it on.
+  /// (false: near_quadrature for every near pair, bit for bit as before); a run switches it on at
+  /// every level with motion::SimulationSetup::near_adaptive, a case file with hull.near_pairs =
+  /// "adaptive"; tests/bem/test_near_pair_quadrature.cpp tests the rule.
   bool near_adaptive = false;
   /// Adaptive rule: the largest cell size as a fraction of a lower bound of the cell's distance
   /// from the field point's image (see near_adaptive); must be > 0 when near_adaptive.

@@ -61,6 +61,9 @@ struct PotentialModelOptions {
   /// Gauss points per side for the memory coefficients of near panel pairs
   /// (bem::HistoryOptions::near_quadrature; 1: the centroid rule, the default).
   int near_quadrature = 1;
+  /// Adaptive integration of near pairs (bem::HistoryOptions::near_adaptive, its default resolution
+  /// and threshold; false, the default: near_quadrature for every near pair).
+  bool near_adaptive = false;
 };
 
 /// Levels 1 and 2 through one class: φ = φ∞ + φ_mem on the mean wetted hull (bem::TransientSolver),

@@ -48,6 +48,9 @@ struct Case {
   /// twice this.
   int panels_girth = 10;
   int fk_subdivision = 4;  ///< each panel split n × n for the Froude–Krylov and hydrostatic quadrature (1 to 16)
+  /// Quadrature of the memory coefficients of near panel pairs at every level: "centroid" (one point,
+  /// the default) or "adaptive" (motion::SimulationSetup::near_adaptive).
+  std::string near_pairs = "centroid";
   // [loading] (optional: defaults per hull)
   std::optional<double> mass;           ///< body mass [kg]; absent: ρ∇ of the mean wetted mesh
   std::optional<Vec3> cog;              ///< hull frame [m]

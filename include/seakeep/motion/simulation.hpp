@@ -85,6 +85,10 @@ struct SimulationSetup {
   std::function<void(std::string_view)> notice;
   /// Gauss points per side for the memory coefficients of near panel pairs (1: centroid rule).
   int near_quadrature = 1;
+  /// Adaptive integration of the near pairs' memory coefficients at every level
+  /// (bem::HistoryOptions::near_adaptive at levels 1–2, bem::BodyNonlinearOptions::near_adaptive at
+  /// levels 3–4, with their default resolution and threshold); false (default): near_quadrature.
+  bool near_adaptive = false;
   /// Levels 3–4: memory length T_mem [s] of the memory sums (bem::BodyNonlinearOptions::memory_length,
   /// an approximation; +∞, the default: the whole history).
   double memory_length = std::numeric_limits<double>::infinity();

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: Apache-2.0
+// hull.near_pairs reaches the memory coefficients of `seakeep run`: the S175 at zero speed, level 1,
+// 16 × 5 panels per side (160 wetted panels), Δt 0.3 s. With the centroid rule the flared stern-counter
+// waterline panel's lag-1 self coefficient is many times its panel integral and the source recursion
+// diverges within seconds, which the watchdog stops (exit 4; docs/validation.md, "The S175 at zero
+// speed"); with hull.near_pairs = "adaptive" the same case runs its 30 s with heave and pitch of the
+// size of the wave's (A = 0.08/k = 2.23 m at λ/L 1; METHOD.md §9's fig19 case at Fn 0).
+// The second case: the same at level 3 (the re-panelised hull), where the same fault stopped it.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_files.hpp"
+
+namespace {
+
+/// The largest |column| of timeseries.csv from `t_from` on.
+double largest(const std::string& csv, const std::string& column, double t_from) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
+  std::size_t col = names.size();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == column) col = k;
+  }
+  REQUIRE(col < names.size());
+  double m = 0.0;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::vector<double> v;
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+    if (v[0] >= t_from) m = std::max(m, std::abs(v[col]));
+  }
+  return m;
+}
+
+/// Exit statuses of the case run with the centroid and with the adaptive near-pair rule, and the
+/// adaptive run's timeseries.csv ("" when it did not finish).
+struct ByRule {
+  int centroid = -1;
+  int adaptive = -1;
+  std::string adaptive_series;
+};
+
+ByRule run_by_rule(const std::string& name, const std::vector<std::string>& overrides) {
+  const std::string case_name = "fig19_s175_fn0275_wl10_ka008.toml";
+  ByRule r;
+  const auto centroid_dir = seakeep::cli_test::scratch("near_pairs", name + "_centroid");
+  r.centroid = seakeep::cli_test::run_cli(case_name, overrides, centroid_dir);
+  INFO("centroid rule: " << seakeep::cli_test::slurp(centroid_dir / "stderr.txt"));
+  auto adaptive_overrides = overrides;
+  adaptive_overrides.push_back("'hull.near_pairs=\"adaptive\"'");
+  const auto adaptive_dir = seakeep::cli_test::scratch("near_pairs", name + "_adaptive");
+  r.adaptive = seakeep::cli_test::run_cli(case_name, adaptive_overrides, adaptive_dir);
+  INFO("adaptive rule: " << seakeep::cli_test::slurp(adaptive_dir / "stderr.txt"));
+  CHECK(r.centroid == 4);  // the watchdog: motion beyond its bound or not finite
+  REQUIRE(r.adaptive == 0);
+  r.adaptive_series = seakeep::cli_test::read_text(adaptive_dir / "run" / "timeseries.csv");
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("hull.near_pairs = adaptive: the S175 at zero speed runs where the centroid rule diverges (level 1)", "[cli][heavy]") {
+  const ByRule r = run_by_rule("level1", {"speed.froude=0", "hull.panels_length=16", "hull.panels_girth=5",
+                                          "hull.fk_subdivision=1", "time.dt=0.3", "time.duration=30", "time.ramp=6",
+                                          "output.transient=12"});
+  const double heave = largest(r.adaptive_series, "heave", 12.0);
+  const double pitch = largest(r.adaptive_series, "pitch", 12.0);
+  INFO("heave " << heave << " m, pitch " << pitch << " rad over 12-30 s");
+  CHECK(heave > 0.2);
+  CHECK(heave < 4.0);
+  CHECK(pitch > 0.01);
+  CHECK(pitch < 0.15);
+}
+
+TEST_CASE("hull.near_pairs = adaptive reaches level 3: the S175 at zero speed runs where the centroid rule diverges", "[cli][level3][heavy]") {
+  // The same case at level 3, one wave period (11.1 s; T = 10.59 s): the centroid rule's memory
+  // coefficients carry the same fault into the re-panelised hull's sums (stopped at t = 7.2 s,
+  // pitch beyond 1 rad, when measured on 2026-12-14), the adaptive rule's run to the end.
+  const ByRule r = run_by_rule("level3", {"level=3", "speed.froude=0", "hull.panels_length=16", "hull.panels_girth=5",
+                                          "hull.fk_subdivision=1", "time.dt=0.3", "time.duration=11.1", "time.ramp=6",
+                                          "output.transient=0"});
+  CHECK(largest(r.adaptive_series, "heave", 0.0) < 4.0);
+  CHECK(largest(r.adaptive_series, "pitch", 0.0) < 0.15);
+}
