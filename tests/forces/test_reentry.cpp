@@ -21,7 +21,8 @@
 #include <seakeep/forces/potential_force_model.hpp>
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/hydrostatics.hpp>
-#include <seakeep/waves/airy.hpp>
+
+#include "../wigley_head_wave.hpp"
 
 using namespace seakeep;
 
@@ -69,13 +70,7 @@ ReentryResult run(forces::DryPointRule rule, double dt, double speed) {
   const auto h = geometry::compute_hydrostatics(geometry::panelise_wetted(*hull, {8, 3}));
   o.common.mass = forces::default_mass_properties(hull->particulars(), h, o.common.rho);
   o.dry_points = rule;
-  {  // head waves, λ/L 1.2, kA 0.08 (the fig06 case of Singh & Sen 2007)
-    const double length = 120.0;
-    const double k = 2.0 * pi / length;
-    waves::LinearWaveOptions wo;
-    wo.heading = pi;
-    o.common.wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(0.08 / k, length, 0.0, wo));
-  }
+  o.common.wave = test::wigley_head_wave(0.08);  // λ/L 1.2, kA 0.08 (the fig06 case of Singh & Sen 2007)
   forces::BodyNonlinearForceModel model(o);
   const Vec3 cog = o.common.mass.cog;
   ReentryResult r;

@@ -5,25 +5,21 @@
 
 #include <memory>
 
-#include <seakeep/core/constants.hpp>
 #include <seakeep/forces/potential_force_model.hpp>
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/hydrostatics.hpp>
 #include <seakeep/geometry/panelise.hpp>
-#include <seakeep/waves/airy.hpp>
+
+#include "../wigley_head_wave.hpp"
 
 namespace seakeep::forces_test {
 
 /// That case at forward speed `speed` [m/s], `steps` steps of `dt` [s], level 1 (set o.level for others).
 inline forces::PotentialModelOptions wigley_head_sea(double speed, int steps, double dt) {
   const auto hull = std::make_shared<geometry::WigleyHull>();
-  const double length = 1.2 * 100.0;
-  const double k = 2.0 * pi / length;
-  waves::LinearWaveOptions wo;
-  wo.heading = pi;
   forces::PotentialModelOptions o;
   o.hull = hull;
-  o.wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(0.08 / k, length, 0.0, wo));
+  o.wave = test::wigley_head_wave(0.08);
   o.wetted_mesh = {8, 3};
   o.fk_mesh = {12, 6};
   o.fk_subdivision = 2;

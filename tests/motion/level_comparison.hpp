@@ -12,7 +12,8 @@
 
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/motion/simulation.hpp>
-#include <seakeep/waves/airy.hpp>
+
+#include "../wigley_head_wave.hpp"
 
 namespace seakeep::test {
 
@@ -67,11 +68,9 @@ inline Run wigley_run(forces::Level level, double ka, const RunSpec& spec) {
   const double omega = std::sqrt(default_gravity * k);
   const double speed = spec.froude * std::sqrt(default_gravity * 100.0);
   const double omega_e = omega + k * speed;  // head seas: ω_e = ω − k U cos μ, μ = π
-  waves::LinearWaveOptions wo;
-  wo.heading = pi;
   motion::SimulationSetup s;
   s.hull = hull;
-  if (ka > 0.0) s.wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(ka / k, length, 0.0, wo));
+  if (ka > 0.0) s.wave = test::wigley_head_wave(ka);
   s.level = level;
   s.speed = speed;
   s.steady_disturbance = spec.steady;

@@ -8,7 +8,8 @@
 
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/motion/simulation.hpp>
-#include <seakeep/waves/airy.hpp>
+
+#include "../wigley_head_wave.hpp"
 
 using namespace seakeep;
 
@@ -18,11 +19,9 @@ motion::SimulationResult wigley_run(forces::Level level, double ka) {
   const auto hull = std::make_shared<geometry::WigleyHull>();
   const double length = 1.2 * 100.0;
   const double k = 2.0 * pi / length;
-  waves::LinearWaveOptions wo;
-  wo.heading = pi;
   motion::SimulationSetup s;
   s.hull = hull;
-  s.wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(ka / k, length, 0.0, wo));
+  s.wave = test::wigley_head_wave(ka);
   const double period = 2.0 * pi / std::sqrt(default_gravity * k);
   s.level = level;
   s.wetted_mesh = {16, 4};

@@ -10,7 +10,8 @@
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/panelise.hpp>
 #include <seakeep/motion/simulation.hpp>
-#include <seakeep/waves/airy.hpp>
+
+#include "../wigley_head_wave.hpp"
 
 using namespace seakeep;
 
@@ -20,11 +21,9 @@ motion::SimulationSetup wigley_setup(double ka, double divisions, double periods
   const auto hull = std::make_shared<geometry::WigleyHull>();
   const double length = 1.2 * 100.0;
   const double k = 2.0 * pi / length;
-  waves::LinearWaveOptions wo;
-  wo.heading = pi;
   motion::SimulationSetup s;
   s.hull = hull;
-  if (ka > 0.0) s.wave = std::make_shared<waves::AiryWave>(waves::AiryWave::from_length(ka / k, length, 0.0, wo));
+  if (ka > 0.0) s.wave = test::wigley_head_wave(ka);
   const double period = 2.0 * pi / std::sqrt(default_gravity * k);
   s.wetted_mesh = {nx, nz};
   s.dt = period / divisions;
