@@ -57,6 +57,12 @@ std::map<std::string, double> parse_parameters(const std::string& spec, const st
 
 }  // namespace
 
+std::string hull_file_extension(const std::string& spec) {
+  std::string ext = std::filesystem::path(spec).extension().string();
+  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
+}
+
 HullInput parse_hull(const std::string& spec, const std::string& data_dir, double draft) {
   HullInput in;
   const std::string head = spec.substr(0, spec.find(':'));
@@ -88,8 +94,7 @@ HullInput parse_hull(const std::string& spec, const std::string& data_dir, doubl
     return in;
   }
   const std::filesystem::path path(spec);
-  std::string ext = path.extension().string();
-  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const std::string ext = hull_file_extension(spec);
   if (ext == ".gdf" || ext == ".stl" || ext == ".dat" || ext == ".csv") {
     if (!std::filesystem::exists(path)) {
       throw ParameterError(fmt::format("hull '{}': no such file", spec));

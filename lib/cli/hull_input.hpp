@@ -25,4 +25,8 @@ struct HullInput {
 /// Throws seakeep::ParameterError naming the bad token and the valid forms.
 HullInput parse_hull(const std::string& spec, const std::string& data_dir, double draft = -1.0);
 
+/// The extension of a HULL that names a file, lower case with its dot (".gdf", ".csv"; "" for a
+/// built-in hull), as parse_hull() tells the file kinds apart.
+std::string hull_file_extension(const std::string& spec);
+
 }  // namespace seakeep::cli

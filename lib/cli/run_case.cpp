@@ -7,7 +7,6 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -304,9 +303,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
   const io::Case c = io::read_case(args.case_file, args.overrides);
   // A case file has no draft key, which an offsets table needs (its z is above the baseline): refuse it
   // here, naming the case, rather than with parse_hull's "needs --draft", an option `run` does not have.
-  std::string extension = std::filesystem::path(c.hull).extension().string();
-  for (auto& ch : extension) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (extension == ".csv") {
+  if (hull_file_extension(c.hull) == ".csv") {
     throw ParameterError(fmt::format("{}: hull '{}' is an offsets table, which `run` does not take yet (a case file has "
                                      "no draft for it); use a built-in hull: wigley, wigley-parabolic, s175, "
                                      "hemisphere:radius=R or cylinder:radius=R,draft=T", c.source, c.hull));
