@@ -13,18 +13,22 @@
 # target level3_memory_length), one line each: wall time, ratio to the first level's CLI run,
 # heave and pitch first harmonics and their change against the driver's own T_mem = inf run.
 # -a sets the wave steepness kA (the case file's 0.08 by default).
+# With -f "T_FAR:STRIDE ...", level 3 is also run through the CLI with each far-history coarsening
+# (nonlinear.far_history_lag = T_FAR s, nonlinear.far_history_stride = STRIDE; issue 6, Cost), one
+# row each in the table, labelled 3f<T_FAR>:<STRIDE>, with its heave and pitch changes against the
+# table's level-3 row when there is one.
 #
 # Usage: benchmarks/levels/run_levels.sh [-b BUILD_DIR] [-n PANELS_LENGTH] [-g PANELS_GIRTH]
 #                                        [-d DURATION_S] [-t DT_S] [-l "1 3"] [-o OUT_DIR]
-#                                        [-a STEEPNESS] [-m "T_MEM_S ..."]
+#                                        [-a STEEPNESS] [-m "T_MEM_S ..."] [-f "T_FAR:STRIDE ..."]
 #   defaults: build/release, 25, 8, 60, 0.1 (the case file's), levels "1 3", out/bench_levels
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-build=build/release n=25 g=8 duration=60 dt=0.1 levels="1 3" out=out/bench_levels ka=0.08 tmem=""
-while getopts "b:n:g:d:t:l:o:a:m:" opt; do
+build=build/release n=25 g=8 duration=60 dt=0.1 levels="1 3" out=out/bench_levels ka=0.08 tmem="" far=""
+while getopts "b:n:g:d:t:l:o:a:m:f:" opt; do
   case $opt in
     b) build=$OPTARG ;; n) n=$OPTARG ;; g) g=$OPTARG ;; d) duration=$OPTARG ;; t) dt=$OPTARG ;;
-    l) levels=$OPTARG ;; o) out=$OPTARG ;; a) ka=$OPTARG ;; m) tmem=$OPTARG ;;
+    l) levels=$OPTARG ;; o) out=$OPTARG ;; a) ka=$OPTARG ;; m) tmem=$OPTARG ;; f) far=$OPTARG ;;
     *) echo "run_levels.sh: unknown option; see the usage at the top of $0" >&2; exit 2 ;;
   esac
 done
@@ -38,6 +42,17 @@ for level in $levels; do
     --set level="$level" --set hull.panels_length="$n" --set hull.panels_girth="$g" \
     --set time.dt="$dt" --set time.duration="$duration" --set wave.steepness="$ka"
 done
+runs=$levels
+for f in $far; do
+  lag=${f%%:*} stride=${f##*:}
+  [[ $f == *:* && -n $lag && -n $stride ]] || { echo "run_levels.sh: -f takes T_FAR:STRIDE pairs, got '$f'" >&2; exit 2; }
+  echo "run_levels.sh: level 3, far-history coarsening beyond $lag s, stride $stride" >&2
+  OMP_NUM_THREADS=1 "$sk" run examples/cases/fig06_wigley_fn020_wl12_ka008.toml --quiet --out "$out/level3f$lag:$stride" \
+    --set level=3 --set hull.panels_length="$n" --set hull.panels_girth="$g" \
+    --set time.dt="$dt" --set time.duration="$duration" --set wave.steepness="$ka" \
+    --set nonlinear.far_history_lag="$lag" --set nonlinear.far_history_stride="$stride"
+  runs="$runs 3f$lag:$stride"
+done
 if [[ -n $tmem ]]; then
   drv=$build/benchmarks/levels/level3_memory_length
   [[ -x $drv ]] || { echo "run_levels.sh: no $drv: configure with -DSEAKEEP_BUILD_BENCHMARKS=ON and build level3_memory_length" >&2; exit 2; }
@@ -47,20 +62,24 @@ if [[ -n $tmem ]]; then
     OMP_NUM_THREADS=1 "$drv" 3 "$n" "$g" "$dt" "$duration" "$ka" 0.2 "$tm" >> "$out/memory_length.txt"
   done
 fi
-"$py" - "$out" $levels <<'PY'
+"$py" - "$out" $runs <<'PY'
 import json, os, sys
 out, levels = sys.argv[1], sys.argv[2:]
 uptime = os.popen("uptime").read().strip()
 print(f"load: {uptime}")
 rows = [json.load(open(os.path.join(out, f"level{l}", "summary.json"))) for l in levels]
 base = rows[0]["wall_time_s"]
-print(f"{'level':>5} {'panels':>6} {'steps':>5} {'wall s':>9} {'ratio':>6} {'peak MiB':>9} {'heave a1':>9} {'pitch a1 deg':>12}  profile (s)")
-for s in rows:
-    h = s["responses"]["heave"]["amplitude"][0]
-    p = s["responses"]["pitch"]["amplitude"][0] * 57.29577951308232
+amp = lambda s: (s["responses"]["heave"]["amplitude"][0], s["responses"]["pitch"]["amplitude"][0] * 57.29577951308232)
+ref3 = next((amp(s) for l, s in zip(levels, rows) if l == "3"), None)
+print(f"{'level':>9} {'panels':>6} {'steps':>5} {'wall s':>9} {'ratio':>6} {'peak MiB':>9} {'heave a1':>9} {'pitch a1 deg':>12}  profile (s)")
+for l, s in zip(levels, rows):
+    h, p = amp(s)
     prof = s.get("level_profile")
     ptxt = "" if prof is None else ", ".join(f"{k[:-2]} {v:.3g}" for k, v in prof.items() if k.endswith("_s"))
-    print(f"{s['level']:>5} {s['wetted_panels']:>6} {s['steps']:>5} {s['wall_time_s']:>9.4g} {s['wall_time_s'] / base:>6.2f} "
+    if prof is not None: ptxt += f", kernels {prof['kernel_evaluations']}"
+    if l.startswith("3f") and ref3 is not None:
+        ptxt += f"; against level 3: heave {100 * (h / ref3[0] - 1):+.3f} %, pitch {100 * (p / ref3[1] - 1):+.3f} %"
+    print(f"{l:>9} {s['wetted_panels']:>6} {s['steps']:>5} {s['wall_time_s']:>9.4g} {s['wall_time_s'] / base:>6.2f} "
           f"{s.get('peak_memory_mib', 0):>9.1f} {h:>9.4f} {p:>12.4f}  {ptxt}")
 path = os.path.join(out, "memory_length.txt")
 if os.path.exists(path):

@@ -27,6 +27,49 @@ double seconds_since(Clock::time_point start) {
 
 }  // namespace
 
+std::vector<std::pair<int, double>> memory_terms(const BodyNonlinearOptions& options, int M) {
+  const double dt = options.dt;
+  // The oldest past surface taken: lag (M − m) Δt ≤ T_mem (all of them when T_mem ≥ M Δt).
+  const int first = options.memory_length >= M * dt
+                        ? 0
+                        : std::max(0, M - static_cast<int>(std::floor(options.memory_length / dt * (1.0 + 1e-12))));
+  std::vector<std::pair<int, double>> terms;
+  terms.reserve(static_cast<std::size_t>(std::max(0, M - first)));
+  // Lags up to L0 = ⌊T_far/Δt⌋ steps summed step by step; the older steps in blocks of `stride`
+  // from the oldest one on, each by its middle step; the steps left over at the young end of the
+  // far history (fewer than a block) step by step as well.
+  const int stride = options.far_history_stride;
+  const int direct = options.far_history_lag >= M * dt || stride == 1
+                         ? M
+                         : static_cast<int>(std::floor(options.far_history_lag / dt * (1.0 + 1e-12)));
+  const int far_steps = std::max(0, M - direct - first);  // steps m = first … first + far_steps − 1
+  const int blocks = far_steps / stride;
+  // Trapezoidal weight of step m in units of Δt (its stored strength carries it): ½ at τ = 0.
+  const auto weight = [](int m) { return m == 0 ? 0.5 : 1.0; };
+  int m = first;
+  for (int b = 0; b < blocks; ++b, m += stride) {
+    double sum = 0.0;
+    for (int k = m; k < m + stride; ++k) sum += weight(k);
+    const int middle = m + stride / 2;
+    terms.emplace_back(middle, sum / weight(middle));
+  }
+  const std::size_t junction = terms.size();  // the first step summed directly
+  for (; m < M; ++m) terms.emplace_back(m, 1.0);
+  if (blocks > 0) {
+    // The junction between the two rules, at lag (A + ½) Δt with A the oldest lag summed step by
+    // step: the composite midpoint rules of cell Δt (the trapezoidal sums) and h = stride·Δt
+    // differ there by (h² − Δt²)/24 · f'(lag) (Euler–Maclaurin; the old end of the record, where
+    // the wave is still ramped up, is left without one). f' is extrapolated to A + ½ from the steps
+    // at lags A, A − 1, A − 2: f' Δt ≈ 2 f_A − 3 f_{A−1} + f_{A−2}, so their weights become
+    // 1 − 2c, 1 + 3c, 1 − c with c = (stride² − 1)/24 (the total weight is kept).
+    const double c = (static_cast<double>(stride) * stride - 1.0) / 24.0;
+    terms[junction].second -= 2.0 * c;
+    terms[junction + 1].second += 3.0 * c;
+    terms[junction + 2].second -= c;
+  }
+  return terms;
+}
+
 BodyNonlinearSolver::BodyNonlinearSolver(const BodyNonlinearOptions& options) : options_(options) {
   SEAKEEP_VERIFY(std::isfinite(options.dt) && options.dt > 0.0, "level 3: time step dt = {} s must be positive",
                  options.dt);
@@ -40,6 +83,14 @@ BodyNonlinearSolver::BodyNonlinearSolver(const BodyNonlinearOptions& options) : 
   SEAKEEP_VERIFY(!std::isnan(options.memory_length) && options.memory_length >= options.dt,
                  "level 3: memory length T_mem = {} s must be at least one step dt = {} s (+inf: the whole history)",
                  options.memory_length, options.dt);
+  SEAKEEP_VERIFY(!std::isnan(options.far_history_lag) && options.far_history_lag >= 3.0 * options.dt * (1.0 - 1e-12),
+                 "level 3: far-history lag T_far = {} s must be at least three steps, 3 dt = {:.6g} s (the junction of "
+                 "the two rules is corrected from the three steps before it; +inf: no coarsening)",
+                 options.far_history_lag, 3.0 * options.dt);
+  SEAKEEP_VERIFY(options.far_history_stride >= 1 && options.far_history_stride <= 99 && options.far_history_stride % 2 == 1,
+                 "level 3: far-history stride {} must be an odd number of steps in 1 … 99 (a block's middle step "
+                 "stands for it)",
+                 options.far_history_stride);
   past_.reserve(static_cast<std::size_t>(options.steps) + 1);
 }
 
@@ -80,12 +131,11 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   Eigen::VectorXd memory_phi = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd memory_x = Eigen::VectorXd::Zero(moving ? n : 0);
   const green::TransientKernelTable* table = options_.kernel_table;
-  // The oldest past surface taken: lag (M − m) Δt ≤ T_mem (all of them when T_mem ≥ M Δt).
-  const int first = options_.memory_length >= M * dt
-                        ? 0
-                        : std::max(0, M - static_cast<int>(std::floor(options_.memory_length / dt * (1.0 + 1e-12))));
+  // The past surfaces taken and their weights (T_mem, the far-history blocks; all at 1 by default).
+  const std::vector<std::pair<int, double>> terms = memory_terms(options_, M);
+  const auto term_count = static_cast<Index>(terms.size());
   std::size_t evaluations = 0;
-  for (int m = first; m < M; ++m) evaluations += static_cast<std::size_t>(past_[static_cast<std::size_t>(m)].points.rows());
+  for (const auto& [m, factor] : terms) evaluations += static_cast<std::size_t>(past_[static_cast<std::size_t>(m)].points.rows());
   evaluations *= static_cast<std::size_t>(n);
   const bool adaptive = options_.near_adaptive;
   const double resolution = options_.near_resolution;
@@ -107,7 +157,9 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
       const Vec3 p = panels_.collocation.row(i).transpose();
       const Vec3 ni = panels_.normals.row(i).transpose();
       double sum_n = 0.0, sum_p = 0.0, sum_x = 0.0;
-      for (int m = first; m < M; ++m) {
+      for (Index t = 0; t < term_count; ++t) {
+        const int m = terms[static_cast<std::size_t>(t)].first;
+        const double factor = terms[static_cast<std::size_t>(t)].second;
         const PastSurface& s = past_[static_cast<std::size_t>(m)];
         const double lag = (M - m) * dt;
         const double shift = speed * lag;
@@ -132,9 +184,10 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
                                            pp += w * kk.Gf_t;
                                            if (moving && rr > 0.0) px += w * kk.dGft_dR * ex / rr;
                                          });
-            sum_n += s.density[k] * pn;
-            sum_p += s.density[k] * pp;
-            sum_x += s.density[k] * px;
+            const double d = factor * s.density[k];
+            sum_n += d * pn;
+            sum_p += d * pp;
+            sum_x += d * px;
             continue;
           }
           // Table: √(dx² + dy²), not std::hypot (no overflow at ship scales; hypot costs ~5 ns a
@@ -151,7 +204,7 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
             r = std::hypot(dx, dy);
             kern = green::transient_green(r, z, lag, g);
           }
-          const double q = s.strength[k];
+          const double q = factor * s.strength[k];
           const double dr_dn = r > 0.0 ? (dx * ni.x() + dy * ni.y()) / r : 0.0;
           sum_n += q * (kern.dGft_dR * dr_dn + kern.dGft_dZ * ni.z());
           sum_p += q * kern.Gf_t;
@@ -249,6 +302,8 @@ void BodyNonlinearSolver::save_state(StateWriter& out) const {
   out.put(static_cast<std::int64_t>(options_.near_adaptive));
   out.put(options_.near_ratio);
   out.put(options_.memory_length);
+  out.put(options_.far_history_lag);
+  out.put(static_cast<std::int64_t>(options_.far_history_stride));
   out.put(static_cast<std::int64_t>(surface_set_));
   if (surface_set_) geometry::save_mesh(out, panels_.mesh);
   out.put(static_cast<std::int64_t>(past_.size()));
@@ -285,6 +340,8 @@ void BodyNonlinearSolver::restore_state(StateReader& in) {
   in.expect("level-3 near-pair rule (0 centroid, 1 adaptive)", static_cast<std::int64_t>(options_.near_adaptive));
   in.expect("level-3 near ratio", options_.near_ratio);
   in.expect("level-3 memory length T_mem", options_.memory_length);
+  in.expect("level-3 far-history lag T_far", options_.far_history_lag);
+  in.expect("level-3 far-history stride", static_cast<std::int64_t>(options_.far_history_stride));
   const bool surface = in.get_int() != 0;
   geometry::PanelMesh mesh;
   if (surface) mesh = geometry::restore_mesh(in, "the level-3 wetted mesh");

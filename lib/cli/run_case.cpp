@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -283,8 +284,9 @@ class InterruptGuard {
 };
 
 /// Version of the checkpoint layout (the sections below and those of the layers). 2: the panel
-/// source strengths σ of levels 1–2 and the state of levels 3–4.
-constexpr std::int64_t checkpoint_format = 2;
+/// source strengths σ of levels 1–2 and the state of levels 3–4. 3: the level-3 solver's far-history
+/// coarsening (T_far, stride).
+constexpr std::int64_t checkpoint_format = 3;
 constexpr std::int64_t byte_order_mark = 0x0102030405060708;
 
 }  // namespace
@@ -334,6 +336,8 @@ int run_case(const RunArgs& args, std::ostream& log) {
   setup.wave = make_wave(c, p.length, &omega, &k);
   setup.level = static_cast<forces::Level>(c.level);
   if (c.memory_length) setup.memory_length = *c.memory_length;
+  if (c.far_history_lag) setup.far_history_lag = *c.far_history_lag;
+  setup.far_history_stride = c.far_history_stride;
   setup.dry_points = c.dry_points == "continued" ? forces::DryPointRule::continued : forces::DryPointRule::zero;
   setup.dt = c.dt;
   setup.duration = c.duration;
@@ -713,6 +717,12 @@ int run_case(const RunArgs& args, std::ostream& log) {
                "\"solve_s\": {:.4g}, \"carry_s\": {:.4g}, \"forces_s\": {:.4g}, \"accepted_steps\": {}, "
                "\"kernel_evaluations\": {}}},\n",
                pr.meshing, pr.rankine, pr.coefficients, pr.solve, pr.carry, pr.forces, pr.accepts, pr.kernel_evaluations);
+    // The memory sums' approximations as run ([nonlinear]; null: off, the direct sums).
+    const auto seconds_or_null = [](const std::optional<double>& v) {
+      return v ? fmt::format("{:.10g}", *v) : std::string("null");
+    };
+    fmt::print(summary, "  \"memory_length\": {},\n  \"far_history_lag\": {},\n  \"far_history_stride\": {},\n",
+               seconds_or_null(c.memory_length), seconds_or_null(c.far_history_lag), c.far_history_stride);
   }
   std::vector<double> height(data[0].size());
   for (std::size_t i = 0; i < height.size(); ++i) height[i] = probe_height + data[7][i];  // probe above the water when > 0

@@ -35,6 +35,8 @@ bem::BodyNonlinearOptions solver_options(const BodyNonlinearModelOptions& o) {
   s.near_resolution = o.near_resolution;
   s.near_adaptive_threshold = o.near_adaptive_threshold;
   s.memory_length = o.memory_length;
+  s.far_history_lag = o.far_history_lag;
+  s.far_history_stride = o.far_history_stride;
   return s;
 }
 

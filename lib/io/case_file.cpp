@@ -96,6 +96,10 @@ const std::vector<CaseKey>& case_keys() {
 
       {"nonlinear", "memory_length", "number", "s", "", "the whole history", "≥ time.dt",
        "memory length T_mem: past wetted surfaces older than this are left out of the memory sums (an approximation; its measured errors are in benchmarks/README.md: within 0.05 % at Fn 0 for T_mem 20 s, over 0.5 % at Fn 0.2 for any saving)"},
+      {"nonlinear", "far_history_lag", "number", "s", "", "off (the direct sums)", "≥ 3 time.dt",
+       "far-history coarsening: past wetted surfaces at lags beyond this enter the memory sums in blocks of far_history_stride steps, each by its middle step (an approximation; measured errors and speed-ups in benchmarks/README.md, \"Far-history coarsening\")"},
+      {"nonlinear", "far_history_stride", "integer", "", "3", "", "odd, 1 … 99",
+       "steps per block of the far-history coarsening (used only with far_history_lag)"},
       {"nonlinear", "dry_points", "string", "", "\"zero\"", "", "zero, continued",
        "φ at a body point dry at an earlier step in ∂φ/∂t: zero (the paper's φ = 0, METHOD.md §5) or continued (that step's φ carried there; docs/validation.md, fig06 at levels 3–4)"},
   };
@@ -352,6 +356,22 @@ Case interpret(toml::table& root, const std::string& source, const std::vector<s
            fmt::format("nonlinear.memory_length = {} s is shorter than one step (time.dt = {} s); give at least dt, or leave it "
                        "out for the whole history",
                        *c.memory_length, c.dt));
+  }
+  c.far_history_lag = r.number("nonlinear", "far_history_lag");
+  if (c.far_history_lag && !(*c.far_history_lag >= 3.0 * c.dt * (1.0 - 1e-12))) {
+    r.fail(r.node("nonlinear", "far_history_lag"),
+           fmt::format("nonlinear.far_history_lag = {} s is shorter than three steps (3 time.dt = {:.6g} s); give at least "
+                       "that, or leave it out for the direct sums",
+                       *c.far_history_lag, 3.0 * c.dt));
+  }
+  if (auto v = r.integer("nonlinear", "far_history_stride")) {
+    if (*v < 1 || *v > 99 || *v % 2 == 0) {
+      r.fail(r.node("nonlinear", "far_history_stride"),
+             fmt::format("nonlinear.far_history_stride = {} is not valid; valid: an odd number of steps, 1 … 99 (the "
+                         "middle step of each block stands for it)",
+                         *v));
+    }
+    c.far_history_stride = static_cast<int>(*v);
   }
   if (auto v = r.string("nonlinear", "dry_points", {"zero", "continued"})) c.dry_points = *v;
   return c;

@@ -5,14 +5,20 @@
 // below z = 0 at every step: at forward speed (Fn 0.2) the first harmonics of the heave and pitch
 // integrals of φ with T_mem approach the direct computation's as T_mem grows and stay within the
 // stated (measured) tolerance; at T_mem ≥ the run length the results are the direct computation's to
-// 1e-12; bad values are refused naming the value. Also: the table's memory evaluation (the exact
-// speed-up of the same issue) gives evaluate()'s numbers bit for bit.
+// 1e-12; bad values are refused naming the value. The far-history coarsening (far_history_lag,
+// far_history_stride; the same issue) keeps every past surface's quadrature weight, takes the middle
+// step of each block, is the direct computation bit for bit when off, and on the same prescribed
+// motion changes the harmonics far less than the truncation it replaces. Also: the table's memory
+// evaluation (the exact speed-up of the same issue) gives evaluate()'s numbers bit for bit.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <limits>
 #include <string>
 #include <utility>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include <seakeep/bem/body_nonlinear_solver.hpp>
 #include <seakeep/core/error.hpp>
@@ -36,7 +42,9 @@ struct Run {
 
 /// Prescribed heave ζ = 0.3 sin ωt [m] and pitch θ = 0.02 sin(ωt + 1) [rad] (bow down positive,
 /// about the midship waterline), ω = 1.045 rad/s: the encounter frequency of λ/L 1.2 at Fn 0.2.
-Run run(double speed, double memory_length, int steps, double dt) {
+/// far_lag, stride: the far-history coarsening (+∞: off).
+Run run(double speed, double memory_length, int steps, double dt,
+        double far_lag = std::numeric_limits<double>::infinity(), int stride = 3) {
   const geometry::WigleyHull hull;
   bem::BodyNonlinearOptions o;
   o.dt = dt;
@@ -44,6 +52,8 @@ Run run(double speed, double memory_length, int steps, double dt) {
   o.speed = speed;
   o.kernel_table = &table();
   o.memory_length = memory_length;
+  o.far_history_lag = far_lag;
+  o.far_history_stride = stride;
   bem::BodyNonlinearSolver solver(o);
   constexpr double omega = 1.045;
   Run out;
@@ -123,6 +133,128 @@ TEST_CASE("Level-3 memory length: converges to the direct sums at Fn 0.2, within
   // motion at Fn 0.2 is long: the kernel at the shifted source falls off only like 1/lag
   // (benchmarks/README.md), so T_mem = 16 s is not yet within 0.5 %; the bound states what it gives.
   CHECK(e16 <= 0.06);
+}
+
+TEST_CASE("Far-history coarsening: the memory terms keep every step's weight and take each block's middle step",
+          "[bem][level3]") {
+  bem::BodyNonlinearOptions o;
+  o.dt = 0.2;
+  o.steps = 400;
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto weight = [](int m) { return m == 0 ? 0.5 : 1.0; };  // trapezoidal, in units of Δt
+  for (const double t_mem : {inf, 30.0}) {
+    for (const double t_far : {inf, 0.6, 5.0, 10.0}) {
+      for (const int stride : {1, 3, 5, 9}) {
+        for (const int M : {0, 1, 2, 7, 26, 50, 51, 52, 53, 54, 55, 120, 400}) {
+          o.memory_length = t_mem;
+          o.far_history_lag = t_far;
+          o.far_history_stride = stride;
+          const auto terms = bem::memory_terms(o, M);
+          INFO("T_mem " << t_mem << ", T_far " << t_far << ", stride " << stride << ", M " << M);
+          const int first = t_mem >= M * o.dt ? 0 : M - static_cast<int>(std::lround(t_mem / o.dt));
+          const int direct = t_far >= M * o.dt || stride == 1 ? M - first : static_cast<int>(std::lround(t_far / o.dt));
+          const int blocks = std::max(0, M - first - direct) / stride;
+          double direct_weight = 0.0, weight_sum = 0.0;
+          for (int m = first; m < M; ++m) direct_weight += weight(m);
+          int previous = first - 1;
+          bool ascending = true, young_direct = true, blocks_even = true;
+          for (std::size_t t = 0; t < terms.size(); ++t) {
+            const auto [m, factor] = terms[t];
+            ascending = ascending && m > previous && m >= first && m < M;
+            // Blocks: middle steps a stride apart from the oldest block's middle on.
+            if (static_cast<int>(t) < blocks) blocks_even = blocks_even && m == first + static_cast<int>(t) * stride + stride / 2;
+            // Step by step past the three junction steps: weight 1.
+            if (static_cast<int>(t) >= blocks + 3) young_direct = young_direct && factor == 1.0;
+            weight_sum += factor * weight(m);
+            previous = m;
+          }
+          CHECK(ascending);
+          CHECK(blocks_even);
+          CHECK(young_direct);
+          CHECK(weight_sum == Approx(direct_weight).margin(1e-12));  // the whole history's weight kept
+          CHECK(static_cast<int>(terms.size()) == (M - first) - blocks * (stride - 1));  // one term a block
+          if (t_far >= M * o.dt || stride == 1) {
+            CHECK(static_cast<int>(terms.size()) == M - first);
+            bool ones = true;
+            for (const auto& term : terms) ones = ones && term.second == 1.0;
+            CHECK(ones);
+          }
+        }
+      }
+    }
+  }
+  // T_far 1 s (5 steps), stride 3, M = 22: 17 far steps m = 0…16, blocks m = 0–2, 3–5, 6–8, 9–11,
+  // 12–14 by m = 1, 4, 7, 10, 13 (the first with the half weight of m = 0 folded in: 2.5), then
+  // m = 15…21 step by step, the three at the junction (m = 15, 16, 17) weighted 1 − 2c, 1 + 3c, 1 − c
+  // with c = (3² − 1)/24 = 1/3 (the Euler–Maclaurin correction of the junction).
+  o.memory_length = inf;
+  o.far_history_lag = 1.0;
+  o.far_history_stride = 3;
+  const auto terms = bem::memory_terms(o, 22);
+  const double c = 1.0 / 3.0;
+  const std::vector<std::pair<int, double>> expected{{1, 2.5},          {4, 3.0},          {7, 3.0},    {10, 3.0},
+                                                     {13, 3.0},         {15, 1.0 - 2 * c}, {16, 1 + 3 * c}, {17, 1 - c},
+                                                     {18, 1.0},         {19, 1.0},         {20, 1.0},   {21, 1.0}};
+  REQUIRE(terms.size() == expected.size());
+  for (std::size_t t = 0; t < terms.size(); ++t) {
+    CHECK(terms[t].first == expected[t].first);
+    CHECK(terms[t].second == Approx(expected[t].second).margin(1e-15));
+  }
+}
+
+TEST_CASE("Far-history coarsening at Fn 0.2: off is the direct computation bit for bit; on, far closer than the truncation",
+          "[bem][level3][heavy]") {
+  const double dt = 0.4, speed = 6.264;  // Fn 0.2 for L = 100 m
+  const int steps = 60;                  // 24 s, four periods
+  const double inf = std::numeric_limits<double>::infinity();
+  const Run direct = run(speed, inf, steps, dt);
+  const double h0 = first_harmonic(direct.heave, dt), p0 = first_harmonic(direct.pitch, dt);
+  const auto change = [&](const Run& r) {
+    return std::max(std::fabs(first_harmonic(r.heave, dt) / h0 - 1.0), std::fabs(first_harmonic(r.pitch, dt) / p0 - 1.0));
+  };
+  // Off (T_far beyond the record, or stride 1): the same kernels and the same numbers.
+  for (const auto& [t_far, stride] : {std::pair<double, int>{steps * dt, 3}, {1e3, 5}, {2.0, 1}}) {
+    const Run same = run(speed, inf, steps, dt, t_far, stride);
+    CHECK(same.evaluations == direct.evaluations);
+    CHECK(same.heave == direct.heave);
+    CHECK(same.pitch == direct.pitch);
+  }
+  // Coarsened beyond 8 s: fewer kernels, and an error far below that of dropping the same history
+  // (T_mem 8 s), growing with the stride (the midpoint rule's error ∝ stride²).
+  const Run truncated = run(speed, 8.0, steps, dt);
+  const Run s3 = run(speed, inf, steps, dt, 8.0, 3), s5 = run(speed, inf, steps, dt, 8.0, 5);
+  const double e_truncated = change(truncated), e3 = change(s3), e5 = change(s5);
+  INFO("largest change of the heave and pitch first harmonics: T_mem 8 s " << e_truncated << "; T_far 8 s, stride 3 "
+                                                                        << e3 << ", stride 5 " << e5);
+  CHECK(s3.evaluations < direct.evaluations);
+  CHECK(s5.evaluations < s3.evaluations);
+  CHECK(e3 < e5);
+  // Measured (2026-12-21): T_mem 8 s 0.182; stride 3 0.00085, stride 5 0.0029 (without the junction's
+  // Euler–Maclaurin correction 0.0098 and 0.022). The issue's bound for an approximation is 0.5 %.
+  CHECK(e3 < 0.05 * e_truncated);
+  CHECK(e3 <= 0.005);
+}
+
+TEST_CASE("Far-history coarsening: a lag below three steps or NaN and an even, zero or too large stride are refused, naming them",
+          "[bem][level3]") {
+  bem::BodyNonlinearOptions o;
+  o.dt = 0.2;
+  o.steps = 10;
+  for (const auto& [lag, named] : {std::pair<double, const char*>{-1.0, "T_far = -1 s"}, {0.0, "T_far = 0 s"},
+                                   {0.5, "T_far = 0.5 s"}, {std::numeric_limits<double>::quiet_NaN(), "T_far = nan s"}}) {
+    o.far_history_lag = lag;
+    CHECK_THROWS_WITH(bem::BodyNonlinearSolver(o), Catch::Contains(named) && Catch::Contains("at least three steps, 3 dt = 0.6 s"));
+  }
+  o.far_history_lag = 4.0;
+  for (const int stride : {0, 2, 4, -3, 101}) {
+    o.far_history_stride = stride;
+    CHECK_THROWS_WITH(bem::BodyNonlinearSolver(o), Catch::Contains(fmt::format("stride {} must be an odd number", stride)));
+  }
+  o.far_history_stride = 99;
+  CHECK_NOTHROW(bem::BodyNonlinearSolver(o));
+  o.far_history_lag = 0.6;
+  o.far_history_stride = 1;
+  CHECK_NOTHROW(bem::BodyNonlinearSolver(o));
 }
 
 TEST_CASE("Level-3 memory length: a value below one step or NaN is refused, naming it", "[bem][level3]") {

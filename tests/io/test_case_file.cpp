@@ -112,6 +112,29 @@ TEST_CASE("[nonlinear]: the memory length and the dry-point rule of levels 3-4, 
              Catch::Contains("case.toml:17: unknown key 'nonlinear.memory_lenght'") && Catch::Contains("memory_length"));
 }
 
+TEST_CASE("[nonlinear]: the far-history coarsening's lag and stride, checked", "[io]") {
+  const io::Case plain = io::parse_case(wigley_case, "case.toml");
+  CHECK_FALSE(plain.far_history_lag.has_value());  // off: the direct sums
+  CHECK(plain.far_history_stride == 3);
+  const io::Case c = io::parse_case(std::string(wigley_case) + "[nonlinear]\nfar_history_lag = 10.0\nfar_history_stride = 5\n",
+                                    "case.toml");
+  CHECK(*c.far_history_lag == 10.0);
+  CHECK(c.far_history_stride == 5);
+  CHECK(*io::parse_case(wigley_case, "case.toml", {"nonlinear.far_history_lag=0.15"}).far_history_lag == 0.15);  // 3 dt
+  for (const char* bad : {"0.1", "0", "-2.5"}) {
+    CHECK_THAT(error_of(wigley_case, {std::string("nonlinear.far_history_lag=") + bad}),
+               Catch::Contains(std::string("nonlinear.far_history_lag = ") + bad +
+                               " s is shorter than three steps (3 time.dt = 0.15 s)"));
+  }
+  for (const char* bad : {"4", "0", "101", "-1"}) {
+    CHECK_THAT(error_of(wigley_case, {std::string("nonlinear.far_history_stride=") + bad}),
+               Catch::Contains(std::string("nonlinear.far_history_stride = ") + bad + " is not valid") &&
+                   Catch::Contains("odd number of steps, 1 … 99"));
+  }
+  CHECK_THAT(error_of(wigley_case, {"nonlinear.far_history_stride=3.0"}),
+             Catch::Contains("nonlinear.far_history_stride must be an integer"));
+}
+
 #include <filesystem>
 
 TEST_CASE("Every case file in examples/cases reads", "[io]") {

@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -66,7 +67,23 @@ struct BodyNonlinearOptions {
   /// "Level-3 memory length"); at zero speed it does not decay near the free surface: measured
   /// errors of heave and pitch there, not a rule of thumb, decide a value.
   double memory_length = std::numeric_limits<double>::infinity();
+  /// Far-history coarsening (an approximation, issue 6 "Cost"): past surfaces at lags beyond
+  /// T_far = far_history_lag [s] enter the memory sums in blocks of far_history_stride consecutive
+  /// steps from the oldest on, each block by its middle step weighted by the block's quadrature
+  /// weight (the composite midpoint rule of h = stride·Δt over the old history, the trapezoidal rule
+  /// of Δt before it); the steps left over next to T_far are summed step by step, and the junction
+  /// of the two rules gets its Euler–Maclaurin correction (h² − Δt²)/24 · f' from the three steps
+  /// before it (memory_terms). The cost of the old history falls by the stride. +∞ (default): off,
+  /// the direct sums; any T_far ≥ steps·Δt gives the same numbers bit for bit, as does stride 1.
+  /// Must be ≥ 3 Δt; the stride odd (the middle step exists), 1 … 99.
+  double far_history_lag = std::numeric_limits<double>::infinity();
+  int far_history_stride = 3;  ///< steps per block beyond T_far (odd, 1 … 99)
 };
+
+/// The past steps m of the memory sums at step M and the factor on each one's stored strength
+/// (BodyNonlinearOptions: the memory length drops lags beyond T_mem, the far-history coarsening
+/// takes one step a block beyond T_far with the block's weight; 1 for the direct sums). Ascending m.
+std::vector<std::pair<int, double>> memory_terms(const BodyNonlinearOptions& options, int M);
 
 /// Wall-clock seconds spent so far, by part of the step.
 struct BodyNonlinearTimings {

@@ -68,6 +68,10 @@ struct BodyNonlinearModelOptions {
   double near_adaptive_threshold = 4.0;
   /// Memory length T_mem [s] of the memory sums (bem::BodyNonlinearOptions::memory_length; +∞: all).
   double memory_length = std::numeric_limits<double>::infinity();
+  /// Far-history coarsening of the memory sums beyond T_far [s], blocks of `far_history_stride` steps
+  /// (bem::BodyNonlinearOptions::far_history_lag and far_history_stride; +∞: off, the direct sums).
+  double far_history_lag = std::numeric_limits<double>::infinity();
+  int far_history_stride = 3;  ///< odd, 1 … 99
   /// true (default): the earlier steps' Rankine part of φ evaluated exactly at the body-fixed points,
   /// only the convolution part interpolated; false: all of φ interpolated (carry_to_points).
   bool exact_rankine_carry = true;

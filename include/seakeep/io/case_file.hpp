@@ -78,6 +78,8 @@ struct Case {
   double g = 9.81;                      ///< gravitational acceleration g [m/s²]
   // [nonlinear] (levels 3–4)
   std::optional<double> memory_length;  ///< T_mem [s] of the memory sums (absent: the whole history)
+  std::optional<double> far_history_lag;  ///< T_far [s] of the far-history coarsening (absent: off)
+  int far_history_stride = 3;           ///< steps per far-history block (odd, 1 … 99)
   std::string dry_points = "zero";      ///< "zero" (the paper's φ = 0) or "continued"
 };
 

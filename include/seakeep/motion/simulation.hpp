@@ -92,6 +92,10 @@ struct SimulationSetup {
   /// Levels 3–4: memory length T_mem [s] of the memory sums (bem::BodyNonlinearOptions::memory_length,
   /// an approximation; +∞, the default: the whole history).
   double memory_length = std::numeric_limits<double>::infinity();
+  /// Levels 3–4: far-history coarsening of the memory sums (bem::BodyNonlinearOptions::far_history_lag,
+  /// far_history_stride; an approximation; +∞, the default: off).
+  double far_history_lag = std::numeric_limits<double>::infinity();
+  int far_history_stride = 3;  ///< steps per block beyond far_history_lag (odd, 1 … 99)
   /// Levels 3–4: φ at body points dry at an earlier step (forces::BodyNonlinearModelOptions::dry_points;
   /// default the paper's φ = 0).
   forces::DryPointRule dry_points = forces::DryPointRule::zero;
