@@ -101,17 +101,36 @@ double first_harmonic(const Eigen::VectorXd& y, double dt) {
   return std::hypot(c[1], c[2]);
 }
 
+/// The prescribed motion at Fn 0.2 (L = 100 m: U = 6.264 m/s), Δt 0.4 s, 60 steps (24 s, four
+/// periods), with the direct sums, and the larger change of the two first harmonics of another run.
+struct Fn02Reference {
+  static constexpr double dt = 0.4, speed = 6.264;
+  static constexpr int steps = 60;
+  Run direct = run(speed, std::numeric_limits<double>::infinity(), steps, dt);
+  double h0 = first_harmonic(direct.heave, dt), p0 = first_harmonic(direct.pitch, dt);
+  [[nodiscard]] double change(const Run& r) const {
+    return std::max(std::fabs(first_harmonic(r.heave, dt) / h0 - 1.0), std::fabs(first_harmonic(r.pitch, dt) / p0 - 1.0));
+  }
+};
+
+/// Options of a short level-3 run (Δt 0.2 s, 10 steps) for the refusal checks.
+bem::BodyNonlinearOptions short_run() {
+  bem::BodyNonlinearOptions o;
+  o.dt = 0.2;
+  o.steps = 10;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("Level-3 memory length: converges to the direct sums at Fn 0.2, within its tolerance, exact at the whole record",
           "[bem][level3][heavy]") {
-  const double dt = 0.4, speed = 6.264;  // Fn 0.2 for L = 100 m
-  const int steps = 60;                  // 24 s, four periods
-  const Run direct = run(speed, std::numeric_limits<double>::infinity(), steps, dt);
-  const double h0 = first_harmonic(direct.heave, dt), p0 = first_harmonic(direct.pitch, dt);
-  const auto change = [&](const Run& r) {
-    return std::max(std::fabs(first_harmonic(r.heave, dt) / h0 - 1.0), std::fabs(first_harmonic(r.pitch, dt) / p0 - 1.0));
-  };
+  const Fn02Reference ref;
+  const double dt = ref.dt, speed = ref.speed;
+  const int steps = ref.steps;
+  const double inf = std::numeric_limits<double>::infinity();
+  const Run& direct = ref.direct;
+  const auto change = [&](const Run& r) { return ref.change(r); };
 
   // T_mem at or beyond the record: the direct computation to 1e-12 (the same kernels).
   for (double t_mem : {steps * dt, 1e3}) {
@@ -204,14 +223,12 @@ TEST_CASE("Far-history coarsening: the memory terms keep every step's weight and
 
 TEST_CASE("Far-history coarsening at Fn 0.2: off is the direct computation bit for bit; on, far closer than the truncation",
           "[bem][level3][heavy]") {
-  const double dt = 0.4, speed = 6.264;  // Fn 0.2 for L = 100 m
-  const int steps = 60;                  // 24 s, four periods
+  const Fn02Reference ref;
+  const double dt = ref.dt, speed = ref.speed;
+  const int steps = ref.steps;
   const double inf = std::numeric_limits<double>::infinity();
-  const Run direct = run(speed, inf, steps, dt);
-  const double h0 = first_harmonic(direct.heave, dt), p0 = first_harmonic(direct.pitch, dt);
-  const auto change = [&](const Run& r) {
-    return std::max(std::fabs(first_harmonic(r.heave, dt) / h0 - 1.0), std::fabs(first_harmonic(r.pitch, dt) / p0 - 1.0));
-  };
+  const Run& direct = ref.direct;
+  const auto change = [&](const Run& r) { return ref.change(r); };
   // Off (T_far beyond the record, or stride 1): the same kernels and the same numbers.
   for (const auto& [t_far, stride] : {std::pair<double, int>{steps * dt, 3}, {1e3, 5}, {2.0, 1}}) {
     const Run same = run(speed, inf, steps, dt, t_far, stride);
@@ -237,9 +254,7 @@ TEST_CASE("Far-history coarsening at Fn 0.2: off is the direct computation bit f
 
 TEST_CASE("Far-history coarsening: a lag below three steps or NaN and an even, zero or too large stride are refused, naming them",
           "[bem][level3]") {
-  bem::BodyNonlinearOptions o;
-  o.dt = 0.2;
-  o.steps = 10;
+  bem::BodyNonlinearOptions o = short_run();
   for (const auto& [lag, named] : {std::pair<double, const char*>{-1.0, "T_far = -1 s"}, {0.0, "T_far = 0 s"},
                                    {0.5, "T_far = 0.5 s"}, {std::numeric_limits<double>::quiet_NaN(), "T_far = nan s"}}) {
     o.far_history_lag = lag;
@@ -258,9 +273,7 @@ TEST_CASE("Far-history coarsening: a lag below three steps or NaN and an even, z
 }
 
 TEST_CASE("Level-3 memory length: a value below one step or NaN is refused, naming it", "[bem][level3]") {
-  bem::BodyNonlinearOptions o;
-  o.dt = 0.2;
-  o.steps = 10;
+  bem::BodyNonlinearOptions o = short_run();
   const std::pair<double, const char*> cases[] = {
       {0.1, "T_mem = 0.1 s"}, {0.0, "T_mem = 0 s"}, {-3.0, "T_mem = -3 s"},
       {std::numeric_limits<double>::quiet_NaN(), "T_mem = nan s"}};
