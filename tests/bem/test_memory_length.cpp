@@ -108,6 +108,10 @@ struct Fn02Reference {
   static constexpr int steps = 60;
   Run direct = run(speed, std::numeric_limits<double>::infinity(), steps, dt);
   double h0 = first_harmonic(direct.heave, dt), p0 = first_harmonic(direct.pitch, dt);
+  /// The same motion with a memory length and a far-history coarsening.
+  [[nodiscard]] Run with(double memory_length, double far_lag = std::numeric_limits<double>::infinity(), int stride = 3) const {
+    return run(speed, memory_length, steps, dt, far_lag, stride);
+  }
   [[nodiscard]] double change(const Run& r) const {
     return std::max(std::fabs(first_harmonic(r.heave, dt) / h0 - 1.0), std::fabs(first_harmonic(r.pitch, dt) / p0 - 1.0));
   }
@@ -126,23 +130,19 @@ bem::BodyNonlinearOptions short_run() {
 TEST_CASE("Level-3 memory length: converges to the direct sums at Fn 0.2, within its tolerance, exact at the whole record",
           "[bem][level3][heavy]") {
   const Fn02Reference ref;
-  const double dt = ref.dt, speed = ref.speed;
-  const int steps = ref.steps;
-  const double inf = std::numeric_limits<double>::infinity();
   const Run& direct = ref.direct;
-  const auto change = [&](const Run& r) { return ref.change(r); };
 
   // T_mem at or beyond the record: the direct computation to 1e-12 (the same kernels).
-  for (double t_mem : {steps * dt, 1e3}) {
-    const Run same = run(speed, t_mem, steps, dt);
+  for (double t_mem : {ref.steps * ref.dt, 1e3}) {
+    const Run same = ref.with(t_mem);
     CHECK(same.evaluations == direct.evaluations);
     CHECK((same.heave - direct.heave).cwiseAbs().maxCoeff() <= 1e-12 * direct.heave.cwiseAbs().maxCoeff());
     CHECK((same.pitch - direct.pitch).cwiseAbs().maxCoeff() <= 1e-12 * direct.pitch.cwiseAbs().maxCoeff());
   }
   // Truncated: fewer kernels, and the error of the larger of the two harmonic changes shrinks as
   // T_mem grows (a truncation that did nothing, or the wrong past surfaces, would fail this).
-  const Run one = run(speed, dt, steps, dt), t8 = run(speed, 8.0, steps, dt), t16 = run(speed, 16.0, steps, dt);
-  const double e1 = change(one), e8 = change(t8), e16 = change(t16);
+  const Run one = ref.with(ref.dt), t8 = ref.with(8.0), t16 = ref.with(16.0);
+  const double e1 = ref.change(one), e8 = ref.change(t8), e16 = ref.change(t16);
   INFO("largest change of the heave and pitch first harmonics: T_mem dt " << e1 << ", 8 s " << e8 << ", 16 s " << e16);
   CHECK(t16.evaluations < direct.evaluations);
   CHECK(t8.evaluations < t16.evaluations);
@@ -224,23 +224,20 @@ TEST_CASE("Far-history coarsening: the memory terms keep every step's weight and
 TEST_CASE("Far-history coarsening at Fn 0.2: off is the direct computation bit for bit; on, far closer than the truncation",
           "[bem][level3][heavy]") {
   const Fn02Reference ref;
-  const double dt = ref.dt, speed = ref.speed;
-  const int steps = ref.steps;
-  const double inf = std::numeric_limits<double>::infinity();
   const Run& direct = ref.direct;
-  const auto change = [&](const Run& r) { return ref.change(r); };
+  const double inf = std::numeric_limits<double>::infinity();
   // Off (T_far beyond the record, or stride 1): the same kernels and the same numbers.
-  for (const auto& [t_far, stride] : {std::pair<double, int>{steps * dt, 3}, {1e3, 5}, {2.0, 1}}) {
-    const Run same = run(speed, inf, steps, dt, t_far, stride);
+  for (const auto& [t_far, stride] : {std::pair<double, int>{ref.steps * ref.dt, 3}, {1e3, 5}, {2.0, 1}}) {
+    const Run same = ref.with(inf, t_far, stride);
     CHECK(same.evaluations == direct.evaluations);
     CHECK(same.heave == direct.heave);
     CHECK(same.pitch == direct.pitch);
   }
   // Coarsened beyond 8 s: fewer kernels, and an error far below that of dropping the same history
   // (T_mem 8 s), growing with the stride (the midpoint rule's error ∝ stride²).
-  const Run truncated = run(speed, 8.0, steps, dt);
-  const Run s3 = run(speed, inf, steps, dt, 8.0, 3), s5 = run(speed, inf, steps, dt, 8.0, 5);
-  const double e_truncated = change(truncated), e3 = change(s3), e5 = change(s5);
+  const Run truncated = ref.with(8.0);
+  const Run s3 = ref.with(inf, 8.0, 3), s5 = ref.with(inf, 8.0, 5);
+  const double e_truncated = ref.change(truncated), e3 = ref.change(s3), e5 = ref.change(s5);
   INFO("largest change of the heave and pitch first harmonics: T_mem 8 s " << e_truncated << "; T_far 8 s, stride 3 "
                                                                         << e3 << ", stride 5 " << e5);
   CHECK(s3.evaluations < direct.evaluations);
