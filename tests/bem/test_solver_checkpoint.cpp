@@ -167,6 +167,9 @@ TEST_CASE("BodyNonlinearSolver checkpoint: restored at a step, it continues bit 
   CHECK(level3_mismatches(o, 7) == 0);
   o.near_adaptive = true;  // the past panels' corners and radii
   CHECK(level3_mismatches(o, 4) == 0);
+  o.far_history_lag = 1.2;  // the far-history coarsening: blocks of 3 from step 4 on
+  o.far_history_stride = 3;
+  CHECK(level3_mismatches(o, 9) == 0);
 }
 
 TEST_CASE("BodyNonlinearSolver checkpoint: a state of other options is refused, naming the option", "[bem][checkpoint][level3]") {
@@ -185,6 +188,16 @@ TEST_CASE("BodyNonlinearSolver checkpoint: a state of other options is refused, 
   CHECK_THROWS_AS(other.restore_state(r), CheckpointError);
   StateReader r2(w.bytes(), "test");
   CHECK_THROWS_WITH(other.restore_state(r2), Catch::Contains("memory length"));
+  bem::BodyNonlinearOptions coarsened = o;
+  coarsened.far_history_lag = 2.0;
+  bem::BodyNonlinearSolver other_far(coarsened);
+  StateReader r4(w.bytes(), "test");
+  CHECK_THROWS_WITH(other_far.restore_state(r4), Catch::Contains("far-history lag"));
+  coarsened.far_history_lag = o.far_history_lag;
+  coarsened.far_history_stride = 5;
+  bem::BodyNonlinearSolver other_stride(coarsened);
+  StateReader r5(w.bytes(), "test");
+  CHECK_THROWS_WITH(other_stride.restore_state(r5), Catch::Contains("far-history stride"));
   bem::BodyNonlinearOptions longer = o;
   longer.steps = 11;
   bem::BodyNonlinearSolver other_length(longer);
