@@ -338,6 +338,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
   if (c.memory_length) setup.memory_length = *c.memory_length;
   if (c.far_history_lag) setup.far_history_lag = *c.far_history_lag;
   setup.far_history_stride = c.far_history_stride;
+  setup.carry_neighbours = c.carry_neighbours;
   setup.dry_points = c.dry_points == "continued" ? forces::DryPointRule::continued : forces::DryPointRule::zero;
   setup.dt = c.dt;
   setup.duration = c.duration;
@@ -723,6 +724,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
     };
     fmt::print(summary, "  \"memory_length\": {},\n  \"far_history_lag\": {},\n  \"far_history_stride\": {},\n",
                seconds_or_null(c.memory_length), seconds_or_null(c.far_history_lag), c.far_history_stride);
+    fmt::print(summary, "  \"carry_neighbours\": {},\n", c.carry_neighbours);
   }
   std::vector<double> height(data[0].size());
   for (std::size_t i = 0; i < height.size(); ++i) height[i] = probe_height + data[7][i];  // probe above the water when > 0

@@ -100,6 +100,8 @@ const std::vector<CaseKey>& case_keys() {
        "far-history coarsening: past wetted surfaces at lags beyond this enter the memory sums in blocks of far_history_stride steps, each by its middle step (an approximation; measured errors and speed-ups in benchmarks/README.md, \"Far-history coarsening\")"},
       {"nonlinear", "far_history_stride", "integer", "", "3", "", "odd, 1 … 99",
        "steps per block of the far-history coarsening (used only with far_history_lag)"},
+      {"nonlinear", "carry_neighbours", "integer", "", "6", "", "3 … 32",
+       "neighbours of the local linear fit that carries φ to the next step's body-fixed points for ∂φ/∂t (METHOD.md §5; docs/validation.md: 12 ran fig19 at level 3 where 6 grows)"},
       {"nonlinear", "dry_points", "string", "", "\"zero\"", "", "zero, continued",
        "φ at a body point dry at an earlier step in ∂φ/∂t: zero (the paper's φ = 0, METHOD.md §5) or continued (that step's φ carried there; docs/validation.md, fig06 at levels 3–4)"},
   };
@@ -372,6 +374,13 @@ Case interpret(toml::table& root, const std::string& source, const std::vector<s
                          *v));
     }
     c.far_history_stride = static_cast<int>(*v);
+  }
+  if (auto v = r.integer("nonlinear", "carry_neighbours")) {
+    if (*v < 3 || *v > 32) {
+      r.fail(r.node("nonlinear", "carry_neighbours"),
+             fmt::format("nonlinear.carry_neighbours = {} is not valid; valid: 3 … 32 (a linear fit needs 3 points)", *v));
+    }
+    c.carry_neighbours = static_cast<int>(*v);
   }
   if (auto v = r.string("nonlinear", "dry_points", {"zero", "continued"})) c.dry_points = *v;
   return c;

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // The [nonlinear] keys of a case (docs/case-file.md) reach the level-3 model through `seakeep run`:
 // a memory length as long as the record gives the direct run byte for byte and one of a single step
-// another, and so does the far-history coarsening beyond the record and from 1.5 s on (summary.json
-// echoes both); the dry-point rule `continued` another than the paper's φ = 0 where body points were
-// dry (a steep wave, kA 0.12, on 8 × 3 panels per side, 16 steps of 0.5 s).
+// another; so do the far-history coarsening beyond the record and from 1.5 s on, and the carry's
+// neighbour count at its default and at 12 (summary.json echoes all three); the dry-point rule
+// `continued` gives another run than the paper's φ = 0 where body points were dry (a steep wave,
+// kA 0.12, on 8 × 3 panels per side, 16 steps of 0.5 s).
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -53,6 +54,12 @@ TEST_CASE("case file [nonlinear]: memory length, far-history coarsening and dry-
   CHECK(on.find("\"memory_length\": null,") != std::string::npos);
   CHECK(whole.find("\"memory_length\": 8,") != std::string::npos);
   CHECK(whole.find("\"far_history_lag\": null,") != std::string::npos);
+  CHECK(whole.find("\"carry_neighbours\": 6,") != std::string::npos);
+  // The carry's neighbour count: the default given explicitly is the default run, another count another.
+  std::string wide;
+  CHECK(level3_series("carry6", "--set nonlinear.carry_neighbours=6") == direct);
+  CHECK(level3_series("carry12", "--set nonlinear.carry_neighbours=12", &wide) != direct);
+  CHECK(wide.find("\"carry_neighbours\": 12,") != std::string::npos);
   const std::string steep = level3_series("steep", "--set wave.steepness=0.12");
   CHECK(level3_series("steep_zero", "--set wave.steepness=0.12 --set 'nonlinear.dry_points=\"zero\"'") == steep);
   CHECK(level3_series("steep_continued", "--set wave.steepness=0.12 --set 'nonlinear.dry_points=\"continued\"'") != steep);

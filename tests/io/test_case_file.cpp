@@ -135,6 +135,15 @@ TEST_CASE("[nonlinear]: the far-history coarsening's lag and stride, checked", "
              Catch::Contains("nonlinear.far_history_stride must be an integer"));
 }
 
+TEST_CASE("[nonlinear]: the carry's neighbour count, checked", "[io]") {
+  CHECK(io::parse_case(wigley_case, "case.toml").carry_neighbours == 6);
+  CHECK(io::parse_case(wigley_case, "case.toml", {"nonlinear.carry_neighbours=12"}).carry_neighbours == 12);
+  for (const char* bad : {"2", "0", "33", "-6"}) {
+    CHECK_THAT(error_of(wigley_case, {std::string("nonlinear.carry_neighbours=") + bad}),
+               Catch::Contains(std::string("nonlinear.carry_neighbours = ") + bad + " is not valid; valid: 3 … 32"));
+  }
+}
+
 #include <filesystem>
 
 TEST_CASE("Every case file in examples/cases reads", "[io]") {
