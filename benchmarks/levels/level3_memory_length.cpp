@@ -3,7 +3,7 @@
 // chosen memory length T_mem (bem::BodyNonlinearOptions::memory_length; issue 6, Cost), the same
 // setup as `seakeep run examples/cases/fig06_wigley_fn020_wl12_ka008.toml` (Wigley eq. 22, L 100 m,
 // head regular waves λ/L 1.2, ramp 12 s, heave and pitch free, default mass and gyradii, RK4),
-// which cannot set T_mem yet (the case file has no field for it). Prints one line of key=value:
+// which sets T_mem and the far-history coarsening as nonlinear.* keys. Prints one line of key=value:
 // the first-harmonic amplitudes of heave [m] and pitch [deg] at the encounter frequency over the
 // second half of the record (the CLI's default analysis window), the wall time and the level-3
 // profile. Usage:

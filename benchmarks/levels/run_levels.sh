@@ -8,8 +8,8 @@
 # 60 s of ship time) level 3 takes hours on one core.
 #
 # With -m "T1 T2 ...", level 3 is also run with each memory length T_mem [s]
-# (bem::BodyNonlinearOptions::memory_length, the approximation of issue 6; the case file cannot set
-# it yet) through benchmarks/levels/level3_memory_length (build it: -DSEAKEEP_BUILD_BENCHMARKS=ON,
+# (bem::BodyNonlinearOptions::memory_length, the approximation of issue 6; the case file's
+# nonlinear.memory_length) through benchmarks/levels/level3_memory_length (build it: -DSEAKEEP_BUILD_BENCHMARKS=ON,
 # target level3_memory_length), one line each: wall time, ratio to the first level's CLI run,
 # heave and pitch first harmonics and their change against the driver's own T_mem = inf run.
 # -a sets the wave steepness kA (the case file's 0.08 by default).
