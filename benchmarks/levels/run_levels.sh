@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # Whole-run cost of the force levels in one run (issue 6, Cost): the Wigley case of Singh & Sen (2007)
 # Figs. 6-9 (examples/cases/fig06_wigley_fn020_wl12_ka008.toml: lambda/L 1.2, kA 0.08, Fn 0.2) at each
-# level in turn, the same mesh, time step and record, one thread each, and a table of wall time, its
+# level in turn, the same mesh, time step and record, one thread each (-j for more), and a table of wall time, its
 # ratio to the first level's, the peak memory, and at levels 3-4 where the time went (summary.json
 # level_profile). Not part of CTest: at the issue's size (25 x 8 panels per side = 400 wetted panels,
 # 60 s of ship time) level 3 takes hours on one core.
@@ -17,18 +17,20 @@
 # (nonlinear.far_history_lag = T_FAR s, nonlinear.far_history_stride = STRIDE; issue 6, Cost), one
 # row each in the table, labelled 3f<T_FAR>:<STRIDE>, with its heave and pitch changes against the
 # table's level-3 row when there is one.
+# -j sets OMP_NUM_THREADS for every run (1 by default; the OpenMP loops are the level-1 history sums and
+# level 3's memory sums over the current points).
 #
 # Usage: benchmarks/levels/run_levels.sh [-b BUILD_DIR] [-n PANELS_LENGTH] [-g PANELS_GIRTH]
 #                                        [-d DURATION_S] [-t DT_S] [-l "1 3"] [-o OUT_DIR]
-#                                        [-a STEEPNESS] [-m "T_MEM_S ..."] [-f "T_FAR:STRIDE ..."]
-#   defaults: build/release, 25, 8, 60, 0.1 (the case file's), levels "1 3", out/bench_levels
+#                                        [-a STEEPNESS] [-m "T_MEM_S ..."] [-f "T_FAR:STRIDE ..."] [-j THREADS]
+#   defaults: build/release, 25, 8, 60, 0.1 (the case file's), levels "1 3", out/bench_levels, 1 thread
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-build=build/release n=25 g=8 duration=60 dt=0.1 levels="1 3" out=out/bench_levels ka=0.08 tmem="" far=""
-while getopts "b:n:g:d:t:l:o:a:m:f:" opt; do
+build=build/release n=25 g=8 duration=60 dt=0.1 levels="1 3" out=out/bench_levels ka=0.08 tmem="" far="" threads=1
+while getopts "b:n:g:d:t:l:o:a:m:f:j:" opt; do
   case $opt in
     b) build=$OPTARG ;; n) n=$OPTARG ;; g) g=$OPTARG ;; d) duration=$OPTARG ;; t) dt=$OPTARG ;;
-    l) levels=$OPTARG ;; o) out=$OPTARG ;; a) ka=$OPTARG ;; m) tmem=$OPTARG ;; f) far=$OPTARG ;;
+    l) levels=$OPTARG ;; o) out=$OPTARG ;; a) ka=$OPTARG ;; m) tmem=$OPTARG ;; f) far=$OPTARG ;; j) threads=$OPTARG ;;
     *) echo "run_levels.sh: unknown option; see the usage at the top of $0" >&2; exit 2 ;;
   esac
 done
@@ -38,7 +40,7 @@ py=python3; [[ -x /usr/bin/python3 ]] && py=/usr/bin/python3
 mkdir -p "$out"
 for level in $levels; do
   echo "run_levels.sh: level $level, $n x $g panels per side, dt $dt s, $duration s" >&2
-  OMP_NUM_THREADS=1 "$sk" run examples/cases/fig06_wigley_fn020_wl12_ka008.toml --quiet --out "$out/level$level" \
+  OMP_NUM_THREADS=$threads "$sk" run examples/cases/fig06_wigley_fn020_wl12_ka008.toml --quiet --out "$out/level$level" \
     --set level="$level" --set hull.panels_length="$n" --set hull.panels_girth="$g" \
     --set time.dt="$dt" --set time.duration="$duration" --set wave.steepness="$ka"
 done
@@ -47,7 +49,7 @@ for f in $far; do
   lag=${f%%:*} stride=${f##*:}
   [[ $f == *:* && -n $lag && -n $stride ]] || { echo "run_levels.sh: -f takes T_FAR:STRIDE pairs, got '$f'" >&2; exit 2; }
   echo "run_levels.sh: level 3, far-history coarsening beyond $lag s, stride $stride" >&2
-  OMP_NUM_THREADS=1 "$sk" run examples/cases/fig06_wigley_fn020_wl12_ka008.toml --quiet --out "$out/level3f$lag:$stride" \
+  OMP_NUM_THREADS=$threads "$sk" run examples/cases/fig06_wigley_fn020_wl12_ka008.toml --quiet --out "$out/level3f$lag:$stride" \
     --set level=3 --set hull.panels_length="$n" --set hull.panels_girth="$g" \
     --set time.dt="$dt" --set time.duration="$duration" --set wave.steepness="$ka" \
     --set nonlinear.far_history_lag="$lag" --set nonlinear.far_history_stride="$stride"
@@ -59,7 +61,7 @@ if [[ -n $tmem ]]; then
   : > "$out/memory_length.txt"
   for tm in inf $tmem; do
     echo "run_levels.sh: level 3 with T_mem $tm s (driver)" >&2
-    OMP_NUM_THREADS=1 "$drv" 3 "$n" "$g" "$dt" "$duration" "$ka" 0.2 "$tm" >> "$out/memory_length.txt"
+    OMP_NUM_THREADS=$threads "$drv" 3 "$n" "$g" "$dt" "$duration" "$ka" 0.2 "$tm" >> "$out/memory_length.txt"
   done
 fi
 "$py" - "$out" $runs <<'PY'

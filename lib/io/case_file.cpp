@@ -191,6 +191,18 @@ class Reader {
     return n->value<long long>();
   }
 
+  /// An integer key that must lie in [lo, hi] (and be odd when `odd`); the error names the key, the
+  /// value, the valid range and `why`.
+  std::optional<long long> integer_in(const std::string& table, const std::string& key, long long lo, long long hi,
+                                      const std::string& why, bool odd = false) const {
+    const std::optional<long long> v = integer(table, key);
+    if (v && (*v < lo || *v > hi || (odd && *v % 2 == 0))) {
+      fail(find(table, key), fmt::format("{} = {} is not valid; valid: {}{} … {}{}", name(table, key), *v,
+                                         odd ? "an odd number, " : "", lo, hi, why));
+    }
+    return v;
+  }
+
   std::optional<std::string> string(const std::string& table, const std::string& key,
                                     const std::set<std::string>& valid = {}) const {
     const toml::node* n = find(table, key);
@@ -284,8 +296,7 @@ Case interpret(toml::table& root, const std::string& source, const std::vector<s
   Case c;
   c.source = source;
   if (auto v = r.string("", "title")) c.title = *v;
-  if (auto v = r.integer("", "level")) {
-    if (*v < 1 || *v > 4) r.fail(r.node("", "level"), fmt::format("level = {} is not valid; valid levels: 1, 2, 3, 4", *v));
+  if (auto v = r.integer_in("", "level", 1, 4, " (1 linear, 2 Froude–Krylov, 3 body nonlinear, 4 body exact)")) {
     c.level = static_cast<int>(*v);
   }
   if (auto v = r.string("hull", "name")) c.hull = *v;
@@ -366,20 +377,11 @@ Case interpret(toml::table& root, const std::string& source, const std::vector<s
                        "that, or leave it out for the direct sums",
                        *c.far_history_lag, 3.0 * c.dt));
   }
-  if (auto v = r.integer("nonlinear", "far_history_stride")) {
-    if (*v < 1 || *v > 99 || *v % 2 == 0) {
-      r.fail(r.node("nonlinear", "far_history_stride"),
-             fmt::format("nonlinear.far_history_stride = {} is not valid; valid: an odd number of steps, 1 … 99 (the "
-                         "middle step of each block stands for it)",
-                         *v));
-    }
+  if (auto v = r.integer_in("nonlinear", "far_history_stride", 1, 99,
+                            " steps (the middle step of each block stands for it)", true)) {
     c.far_history_stride = static_cast<int>(*v);
   }
-  if (auto v = r.integer("nonlinear", "carry_neighbours")) {
-    if (*v < 3 || *v > 32) {
-      r.fail(r.node("nonlinear", "carry_neighbours"),
-             fmt::format("nonlinear.carry_neighbours = {} is not valid; valid: 3 … 32 (a linear fit needs 3 points)", *v));
-    }
+  if (auto v = r.integer_in("nonlinear", "carry_neighbours", 3, 32, " (a linear fit needs 3 points)")) {
     c.carry_neighbours = static_cast<int>(*v);
   }
   if (auto v = r.string("nonlinear", "dry_points", {"zero", "continued"})) c.dry_points = *v;

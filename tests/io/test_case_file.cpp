@@ -71,7 +71,7 @@ TEST_CASE("Case-file errors name the file, the line and the key", "[io]") {
   std::string bad_dt = text;
   bad_dt.replace(bad_dt.find("dt = 0.05"), 9, "dt = -0.05");
   CHECK_THAT(error_of(bad_dt), Catch::Contains("case.toml:12: time.dt must be positive, got -0.05"));
-  CHECK_THAT(error_of(text, {"level=7"}), Catch::Contains("level = 7 is not valid"));
+  CHECK_THAT(error_of(text, {"level=7"}), Catch::Contains("level = 7 is not valid; valid: 1 … 4 (1 linear"));
   CHECK_THAT(error_of(text, {"wave.colour=red"}), Catch::Contains("unknown key 'wave.colour'"));
   CHECK_THAT(error_of(text, {"nolevel"}), Catch::Contains("expected key=value"));
   CHECK_THAT(error_of(text + "[dofs2]\n"), Catch::Contains("unknown key 'dofs2'"));
@@ -129,7 +129,7 @@ TEST_CASE("[nonlinear]: the far-history coarsening's lag and stride, checked", "
   for (const char* bad : {"4", "0", "101", "-1"}) {
     CHECK_THAT(error_of(wigley_case, {std::string("nonlinear.far_history_stride=") + bad}),
                Catch::Contains(std::string("nonlinear.far_history_stride = ") + bad + " is not valid") &&
-                   Catch::Contains("odd number of steps, 1 … 99"));
+                   Catch::Contains("valid: an odd number, 1 … 99 steps"));
   }
   CHECK_THAT(error_of(wigley_case, {"nonlinear.far_history_stride=3.0"}),
              Catch::Contains("nonlinear.far_history_stride must be an integer"));
