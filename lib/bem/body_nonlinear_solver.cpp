@@ -421,13 +421,14 @@ Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eige
 }
 
 Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_normals, const Eigen::MatrixXd& values,
-                                const Points& to_points, const Points& to_normals, int neighbours) {
+                                const Points& to_points, const Points& to_normals, int neighbours, double min_spread) {
   const Index nf = from_points.rows();
   const Index nt = to_points.rows();
   SEAKEEP_VERIFY(nf > 0 && values.rows() == nf && from_normals.rows() == nf && to_normals.rows() == nt,
                  "carry_to_points: {} source points, {} values, {} source normals; {} targets, {} target normals", nf,
                  values.rows(), from_normals.rows(), nt, to_normals.rows());
   SEAKEEP_VERIFY(neighbours >= 3, "carry_to_points: {} neighbours, at least 3 are needed for a linear fit", neighbours);
+  SEAKEEP_VERIFY(min_spread >= 0.0 && min_spread <= 1.0, "carry_to_points: spread ratio {} is not in [0, 1]", min_spread);
   const double size = (from_points.colwise().maxCoeff() - from_points.colwise().minCoeff()).norm();
   const double coincident2 = std::pow(1e-9 * std::max(size, 1.0), 2);
   Eigen::MatrixXd out(nt, values.cols());
@@ -444,8 +445,10 @@ Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_no
     if (near.empty()) {  // no source on this side: take the nearest of all
       for (Index j = 0; j < nf; ++j) near.emplace_back((from_points.row(j).transpose() - c).squaredNorm(), j);
     }
-    const auto k = std::min<std::size_t>(static_cast<std::size_t>(neighbours), near.size());
-    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+    const auto wanted = static_cast<std::size_t>(neighbours);
+    const std::size_t most = std::min(std::max(wanted, max_carry_neighbours), near.size());
+    std::size_t k = std::min(wanted, near.size());
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(min_spread > 0.0 ? most : k), near.end());
     if (near.front().first <= coincident2) {
       out.row(i) = values.row(near.front().second);
       continue;
@@ -454,6 +457,28 @@ Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_no
     Vec3 t1 = std::abs(nc.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     t1 = (t1 - t1.dot(nc) * nc).normalized();
     const Vec3 t2 = nc.cross(t1);
+    // The fit's gradient is determined along both tangent directions only if the neighbours spread
+    // along both: the weighted covariance of their tangent offsets (the gradient block of the normal
+    // matrix, less the mean) must have its smaller eigenvalue ≥ min_spread × its larger. Where it has
+    // not (a target beyond a new end station or a new waterline row, whose nearest points lie along
+    // one line), the next-nearest points are added until it has, or `max_carry_neighbours` are used.
+    for (; min_spread > 0.0 && k < most; ++k) {
+      Eigen::Matrix2d moment = Eigen::Matrix2d::Zero();
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      double total = 0.0;
+      for (std::size_t a = 0; a < k; ++a) {
+        const Vec3 d = from_points.row(near[a].second).transpose() - c;
+        const Eigen::Vector2d u(d.dot(t1), d.dot(t2));
+        const double weight = 1.0 / near[a].first;
+        mean += weight * u;
+        moment += weight * u * u.transpose();
+        total += weight;
+      }
+      mean /= total;
+      const Eigen::Matrix2d spread = moment / total - mean * mean.transpose();
+      const Eigen::Vector2d lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread, Eigen::EigenvaluesOnly).eigenvalues();
+      if (lambda(0) >= min_spread * lambda(1)) break;
+    }
     Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(3, values.cols());
     double wsum = 0.0;

@@ -101,7 +101,7 @@ const std::vector<CaseKey>& case_keys() {
       {"nonlinear", "far_history_stride", "integer", "", "3", "", "odd, 1 … 99",
        "steps per block of the far-history coarsening (used only with far_history_lag)"},
       {"nonlinear", "carry_neighbours", "integer", "", "6", "", "3 … 32",
-       "neighbours of the local linear fit that carries φ to the next step's body-fixed points for ∂φ/∂t (METHOD.md §5; docs/validation.md: 12 ran fig19 at level 3 where 6 grows)"},
+       "least number of neighbours of the local linear fit that carries φ to the next step's body-fixed points for ∂φ/∂t (METHOD.md §5); the fit adds the next-nearest where these lie along one line, e.g. one station (docs/validation.md, \"the carry's spread rule\")"},
       {"nonlinear", "dry_points", "string", "", "\"zero\"", "", "zero, continued",
        "φ at a body point dry at an earlier step in ∂φ/∂t: zero (the paper's φ = 0, METHOD.md §5) or continued (that step's φ carried there; docs/validation.md, fig06 at levels 3–4)"},
   };

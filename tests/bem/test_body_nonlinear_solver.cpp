@@ -152,6 +152,54 @@ TEST_CASE("φ carried between re-meshed steps: unchanged values on the same mesh
   CHECK(worst < 0.02 * range);
 }
 
+TEST_CASE("φ carried to a mesh with other stations: the spread rule keeps the fit's gradient determined",
+          "[bem][level3]") {
+  // 16 stations of 5 panels each (girth spacing ≈ 2 m, station spacing 6.25 m, as the S175's 16 × 5)
+  // carried to 15 stations after the hull sank 0.8 m and trimmed 2° bow down: a re-panelised mesh
+  // whose station count changed, as when an end station collapses. The six nearest earlier points of
+  // most targets then lie along one station, so a fit through them alone leaves the gradient across
+  // the stations undetermined. The field is linear in the body frame, with a deterministic ripple of
+  // 1e-3 on the earlier values (the step-to-step noise of a computed φ); the fit's error beyond the
+  // hull's flare and curvature is what the spread rule removes.
+  const geometry::WigleyHull hull;
+  const auto field = [](const Vec3& x) { return 0.02 * x.x() - 0.3 * x.z() + 0.05 * x.y(); };
+  const bem::BemPanels from = bem::prepare_panels(geometry::panelise_wetted(hull, {16, 5}));
+  Eigen::VectorXd values(from.size());
+  for (Index i = 0; i < from.size(); ++i) {
+    values[i] = field(from.collocation.row(i).transpose()) + 1e-3 * std::sin(12.9898 * static_cast<double>(i) + 1.0);
+  }
+  const double range = values.maxCoeff() - values.minCoeff();
+  Vec6 xi = Vec6::Zero();
+  xi[2] = -0.8;
+  xi[4] = 2.0 * pi / 180.0;
+  const Pose pose = Pose::from_displacements(xi);
+  const bem::BemPanels to = bem::prepare_panels(geometry::panelise_below(hull, geometry::calm_water(), pose, {15, 5}));
+  Points body_points(to.size(), 3), body_normals(to.size(), 3);
+  for (Index i = 0; i < to.size(); ++i) {
+    body_points.row(i) = (pose.rotation.transpose() * (to.collocation.row(i).transpose() - pose.translation)).transpose();
+    body_normals.row(i) = (pose.rotation.transpose() * to.normals.row(i).transpose()).transpose();
+  }
+  const auto worst = [&](double min_spread) {
+    const Eigen::MatrixXd c = bem::carry_to_points(from.collocation, from.normals, values, body_points, body_normals,
+                                                   6, min_spread);
+    double e = 0.0;
+    for (Index i = 0; i < to.size(); ++i) e = std::max(e, std::abs(c(i, 0) - field(body_points.row(i).transpose())));
+    return e / range;
+  };
+  const double with_rule = worst(0.1);
+  const double six_nearest = worst(0.0);
+  // Measured: 0.031 with the rule, 1.05 (the field's whole range) with the six nearest only.
+  INFO("worst carry error on " << to.size() << " targets, of the field's range: " << with_rule
+                               << " with the spread rule, " << six_nearest << " with the six nearest only");
+  CHECK(with_rule < 0.05);
+  CHECK(six_nearest > 10.0 * with_rule);
+  // The default is the rule.
+  const Eigen::MatrixXd d = bem::carry_to_points(from.collocation, from.normals, values, body_points, body_normals);
+  CHECK((d - bem::carry_to_points(from.collocation, from.normals, values, body_points, body_normals, 6, 0.1))
+            .cwiseAbs()
+            .maxCoeff() == 0.0);
+}
+
 TEST_CASE("Level 3 takes near pairs by level 1's default rule", "[bem][level3]") {
   // On an unchanged mesh the two must agree with their default options (test::level1_near_rule
   // reads level 1's): if level 1's near-pair rule changes, level 3's default must follow.

@@ -181,13 +181,23 @@ class BodyNonlinearSolver {
 /// so points on the surface are fine).
 Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eigen::VectorXd& sigma, const Points& points);
 
+/// The most source points one target's fit of carry_to_points takes when it adds points for their
+/// spread (more only when more are asked for).
+inline constexpr std::size_t max_carry_neighbours = 32;
+
 /// Carries a field known at the collocation points of a previous step's mesh to other points of the
 /// same body (METHOD.md §5: φ carried to body-fixed points between re-meshed steps), all in the body
-/// frame: each target takes the weighted least-squares linear fit, in its tangent plane, through the
-/// `neighbours` nearest source points on the same side of the surface (source normal · target
-/// normal > 0.3); a target within 1e-9 of the surface's size of a source point takes that point's
-/// values exactly (so an unchanged mesh carries its values unchanged). values: N_from × k.
+/// frame: each target takes the weighted (1/d²) least-squares linear fit, in its tangent plane, through
+/// at least the `neighbours` nearest source points on the same side of the surface (source normal ·
+/// target normal > 0.3), more while they do not spread along both tangent directions (the smaller
+/// principal second moment of their weighted offsets below `min_spread` × the larger; up to
+/// max(neighbours, max_carry_neighbours) points; min_spread 0: exactly `neighbours`). A target within 1e-9 of the
+/// surface's size of a source point takes that point's values exactly (so an unchanged mesh carries
+/// its values unchanged). values: N_from × k. The spread rule keeps the fit's gradient determined at
+/// targets beyond a new end station or waterline row, where the nearest points lie along one line
+/// (measured on fig19 at level 3: docs/validation.md, "the carry's spread rule").
 Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_normals, const Eigen::MatrixXd& values,
-                                const Points& to_points, const Points& to_normals, int neighbours = 6);
+                                const Points& to_points, const Points& to_normals, int neighbours = 6,
+                                double min_spread = 0.1);
 
 }  // namespace seakeep::bem

@@ -75,7 +75,8 @@ struct BodyNonlinearModelOptions {
   /// true (default): the earlier steps' Rankine part of φ evaluated exactly at the body-fixed points,
   /// only the convolution part interpolated; false: all of φ interpolated (carry_to_points).
   bool exact_rankine_carry = true;
-  /// Neighbours of the local linear fit that carries φ to body-fixed points (bem::carry_to_points).
+  /// Least number of neighbours of the local linear fit that carries φ to body-fixed points; the fit
+  /// takes more where they do not spread along both tangent directions (bem::carry_to_points).
   int carry_neighbours = 6;
   /// φ of an earlier step at the points that were dry then (default: the paper's 0).
   DryPointRule dry_points = DryPointRule::zero;

@@ -96,8 +96,8 @@ struct SimulationSetup {
   /// far_history_stride; an approximation; +∞, the default: off).
   double far_history_lag = std::numeric_limits<double>::infinity();
   int far_history_stride = 3;  ///< steps per block beyond far_history_lag (odd, 1 … 99)
-  /// Levels 3–4: neighbours of the local linear fit that carries φ to the body-fixed points of the next
-  /// step (forces::BodyNonlinearModelOptions::carry_neighbours; 3 … 32, default 6).
+  /// Levels 3–4: least number of neighbours of the local linear fit that carries φ to the body-fixed
+  /// points of the next step (forces::BodyNonlinearModelOptions::carry_neighbours; 3 … 32, default 6).
   int carry_neighbours = 6;
   /// Levels 3–4: φ at body points dry at an earlier step (forces::BodyNonlinearModelOptions::dry_points;
   /// default the paper's φ = 0).
