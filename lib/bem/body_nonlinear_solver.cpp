@@ -460,8 +460,9 @@ Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_no
     // The fit's gradient is determined along both tangent directions only if the neighbours spread
     // along both: the weighted covariance of their tangent offsets (the gradient block of the normal
     // matrix, less the mean) must have its smaller eigenvalue ≥ min_spread × its larger. Where it has
-    // not (a target beyond a new end station or a new waterline row, whose nearest points lie along
-    // one line), the next-nearest points are added until it has, or `max_carry_neighbours` are used.
+    // not (the nearest points lie along one line: on a mesh whose panels lie closer along the girth
+    // than the stations do, one station's), the next-nearest points are added until it has, or
+    // max(neighbours, max_carry_neighbours) are used.
     for (; min_spread > 0.0 && k < most; ++k) {
       Eigen::Matrix2d moment = Eigen::Matrix2d::Zero();
       Eigen::Vector2d mean = Eigen::Vector2d::Zero();
@@ -476,7 +477,8 @@ Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_no
       }
       mean /= total;
       const Eigen::Matrix2d spread = moment / total - mean * mean.transpose();
-      const Eigen::Vector2d lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread, Eigen::EigenvaluesOnly).eigenvalues();
+      const Eigen::Vector2d lambda =
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread, Eigen::EigenvaluesOnly).eigenvalues();
       if (lambda(0) >= min_spread * lambda(1)) break;
     }
     Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();

@@ -191,11 +191,12 @@ inline constexpr std::size_t max_carry_neighbours = 32;
 /// at least the `neighbours` nearest source points on the same side of the surface (source normal ·
 /// target normal > 0.3), more while they do not spread along both tangent directions (the smaller
 /// principal second moment of their weighted offsets below `min_spread` × the larger; up to
-/// max(neighbours, max_carry_neighbours) points; min_spread 0: exactly `neighbours`). A target within 1e-9 of the
-/// surface's size of a source point takes that point's values exactly (so an unchanged mesh carries
-/// its values unchanged). values: N_from × k. The spread rule keeps the fit's gradient determined at
-/// targets beyond a new end station or waterline row, where the nearest points lie along one line
-/// (measured on fig19 at level 3: docs/validation.md, "the carry's spread rule").
+/// max(neighbours, max_carry_neighbours) points; min_spread 0: exactly `neighbours`). A target within
+/// 1e-9 of the surface's size of a source point takes that point's values exactly (so an unchanged
+/// mesh carries its values unchanged). values: N_from × k. The spread rule keeps the fit's gradient
+/// determined where the nearest points lie along one line — on a mesh whose panels lie closer along
+/// the girth than the stations do, along one station — which matters when the stations re-space
+/// between steps (measured on fig19 at level 3: docs/validation.md, "The carry's spread rule").
 Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_normals, const Eigen::MatrixXd& values,
                                 const Points& to_points, const Points& to_normals, int neighbours = 6,
                                 double min_spread = 0.1);
