@@ -457,35 +457,12 @@ Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_no
     Vec3 t1 = std::abs(nc.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     t1 = (t1 - t1.dot(nc) * nc).normalized();
     const Vec3 t2 = nc.cross(t1);
-    // The fit's gradient is determined along both tangent directions only if the neighbours spread
-    // along both: the weighted covariance of their tangent offsets (the gradient block of the normal
-    // matrix, less the mean) must have its smaller eigenvalue ≥ min_spread × its larger. Where it has
-    // not (the nearest points lie along one line: on a mesh whose panels lie closer along the girth
-    // than the stations do, one station's), the next-nearest points are added until it has, or
-    // max(neighbours, max_carry_neighbours) are used.
-    for (; min_spread > 0.0 && k < most; ++k) {
-      Eigen::Matrix2d moment = Eigen::Matrix2d::Zero();
-      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-      double total = 0.0;
-      for (std::size_t a = 0; a < k; ++a) {
-        const Vec3 d = from_points.row(near[a].second).transpose() - c;
-        const Eigen::Vector2d u(d.dot(t1), d.dot(t2));
-        const double weight = 1.0 / near[a].first;
-        mean += weight * u;
-        moment += weight * u * u.transpose();
-        total += weight;
-      }
-      mean /= total;
-      const Eigen::Matrix2d spread = moment / total - mean * mean.transpose();
-      const Eigen::Vector2d lambda =
-          Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread, Eigen::EigenvaluesOnly).eigenvalues();
-      if (lambda(0) >= min_spread * lambda(1)) break;
-    }
+    // The weighted normal equations of the fit, in basis (1, offset·t1, offset·t2), and its right-hand
+    // sides, one neighbour at a time.
     Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(3, values.cols());
-    double wsum = 0.0;
     Eigen::RowVectorXd idw = Eigen::RowVectorXd::Zero(values.cols());
-    for (std::size_t a = 0; a < k; ++a) {
+    const auto add = [&](std::size_t a) {
       const Index j = near[a].second;
       const Vec3 d = from_points.row(j).transpose() - c;
       const double weight = 1.0 / near[a].first;
@@ -493,15 +470,30 @@ Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_no
       normal_matrix += weight * basis * basis.transpose();
       rhs += weight * basis * values.row(j);
       idw += weight * values.row(j);
-      wsum += weight;
-    }
+    };
+    for (std::size_t a = 0; a < k; ++a) add(a);
+    // The fit's gradient is determined along both tangent directions only if the neighbours spread
+    // along both: the weighted covariance of their tangent offsets (the gradient block of the normal
+    // matrix, less the mean) must have its smaller eigenvalue ≥ min_spread × its larger. Where it has
+    // not (the nearest points lie along one line: on a mesh whose panels lie closer along the girth
+    // than the stations do, one station's), the next-nearest points are added until it has, or
+    // max(neighbours, max_carry_neighbours) are used.
+    const auto spread_enough = [&] {
+      const double total = normal_matrix(0, 0);
+      const Eigen::Vector2d mean = normal_matrix.block<2, 1>(1, 0) / total;
+      const Eigen::Matrix2d spread = normal_matrix.block<2, 2>(1, 1) / total - mean * mean.transpose();
+      const Eigen::Vector2d lambda =
+          Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread, Eigen::EigenvaluesOnly).eigenvalues();
+      return lambda(0) >= min_spread * lambda(1);
+    };
+    while (min_spread > 0.0 && k < most && !spread_enough()) add(k++);
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal_matrix);
     const double scale = normal_matrix.diagonal().maxCoeff();
     const double smallest = ldlt.vectorD().cwiseAbs().minCoeff();
     if (k >= 3 && ldlt.info() == Eigen::Success && smallest > 1e-10 * scale) {
       out.row(i) = ldlt.solve(rhs).row(0);
     } else {
-      out.row(i) = idw / wsum;  // collinear neighbours: inverse-distance weighting
+      out.row(i) = idw / normal_matrix(0, 0);  // collinear neighbours: inverse-distance weighting
     }
   }
   return out;
