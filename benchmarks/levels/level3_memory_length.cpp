@@ -7,9 +7,10 @@
 // the first-harmonic amplitudes of heave [m] and pitch [deg] at the encounter frequency over the
 // second half of the record (the CLI's default analysis window), the wall time and the level-3
 // profile. Usage:
-//   level3_memory_length LEVEL PANELS_LENGTH PANELS_GIRTH DT DURATION STEEPNESS FROUDE [T_MEM_S [T_FAR_S STRIDE]]
+//   level3_memory_length LEVEL PANELS_LENGTH PANELS_GIRTH DT DURATION STEEPNESS FROUDE [T_MEM_S [T_FAR_S STRIDE [T_REF_S]]]
 // (T_MEM_S omitted or "inf": the whole history, the direct computation; T_FAR_S and STRIDE: the
-// far-history coarsening, bem::BodyNonlinearOptions::far_history_lag and far_history_stride, "inf": off).
+// far-history coarsening, bem::BodyNonlinearOptions::far_history_lag and far_history_stride, "inf": off;
+// T_REF_S: the far history on the mean wetted surface, bem::BodyNonlinearOptions::reference_lag, "inf": off).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -32,7 +33,7 @@ using namespace seakeep;
 
 int main(int argc, char** argv) {
   if (argc < 8) {
-    std::fprintf(stderr, "usage: %s LEVEL PANELS_LENGTH PANELS_GIRTH DT DURATION STEEPNESS FROUDE [T_MEM_S [T_FAR_S STRIDE]]\n",
+    std::fprintf(stderr, "usage: %s LEVEL PANELS_LENGTH PANELS_GIRTH DT DURATION STEEPNESS FROUDE [T_MEM_S [T_FAR_S STRIDE [T_REF_S]]]\n",
                  argv[0]);
     return 2;
   }
@@ -45,6 +46,8 @@ int main(int argc, char** argv) {
   const double t_far = argc > 9 && std::string(argv[9]) != "inf" ? std::atof(argv[9])
                                                                  : std::numeric_limits<double>::infinity();
   const int stride = argc > 10 ? std::atoi(argv[10]) : 3;
+  const double t_ref = argc > 11 && std::string(argv[11]) != "inf" ? std::atof(argv[11])
+                                                                   : std::numeric_limits<double>::infinity();
   const double g = default_gravity;
   auto hull = std::make_shared<geometry::WigleyHull>();
   const double length = hull->particulars().length;
@@ -65,6 +68,7 @@ int main(int argc, char** argv) {
   setup.memory_length = t_mem;
   setup.far_history_lag = t_far;
   setup.far_history_stride = stride;
+  setup.reference_lag = t_ref;
   const auto start = std::chrono::steady_clock::now();
   const motion::SimulationResult r = motion::simulate(setup);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -80,10 +84,10 @@ int main(int argc, char** argv) {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   const forces::BodyNonlinearProfile& pr = r.level3_profile;
-  std::printf("level=%d panels=%lld steps=%d t_mem=%g t_far=%g stride=%d wall_s=%.3f heave_a1=%.17g pitch_a1_deg=%.17g heave_ph=%.6g "
+  std::printf("level=%d panels=%lld steps=%d t_mem=%g t_far=%g stride=%d t_ref=%g wall_s=%.3f heave_a1=%.17g pitch_a1_deg=%.17g heave_ph=%.6g "
               "pitch_ph=%.6g peak_mib=%.1f meshing_s=%.3g coefficients_s=%.3g solve_s=%.3g carry_s=%.3g "
               "forces_s=%.3g kernel_evaluations=%zu\n",
-              level, static_cast<long long>(r.info.wetted_panels), r.info.steps, t_mem, t_far, stride, wall,
+              level, static_cast<long long>(r.info.wetted_panels), r.info.steps, t_mem, t_far, stride, t_ref, wall,
               h.harmonics[0].amplitude, p.harmonics[0].amplitude * 180.0 / pi, h.harmonics[0].phase_deg,
               p.harmonics[0].phase_deg, static_cast<double>(u.ru_maxrss) / 1024.0, pr.meshing, pr.coefficients,
               pr.solve, pr.carry, pr.forces, pr.kernel_evaluations);

@@ -17,20 +17,24 @@
 # (nonlinear.far_history_lag = T_FAR s, nonlinear.far_history_stride = STRIDE; issue 6, Cost), one
 # row each in the table, labelled 3f<T_FAR>:<STRIDE>, with its heave and pitch changes against the
 # table's level-3 row when there is one.
+# With -r "T_REF ...", level 3 is also run through the CLI with the far history beyond T_REF s on the
+# mean wetted surface (nonlinear.reference_lag; issue 6, Cost), one row each, labelled 3r<T_REF>, with
+# its heave and pitch changes against the table's level-3 row when there is one.
 # -j sets OMP_NUM_THREADS for every run (1 by default; the OpenMP loops are the level-1 history sums and
 # level 3's memory sums over the current points).
 #
 # Usage: benchmarks/levels/run_levels.sh [-b BUILD_DIR] [-n PANELS_LENGTH] [-g PANELS_GIRTH]
 #                                        [-d DURATION_S] [-t DT_S] [-l "1 3"] [-o OUT_DIR]
-#                                        [-a STEEPNESS] [-m "T_MEM_S ..."] [-f "T_FAR:STRIDE ..."] [-j THREADS]
+#                                        [-a STEEPNESS] [-m "T_MEM_S ..."] [-f "T_FAR:STRIDE ..."] [-r "T_REF_S ..."]
+#                                        [-j THREADS]
 #   defaults: build/release, 25, 8, 60, 0.1 (the case file's), levels "1 3", out/bench_levels, 1 thread
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-build=build/release n=25 g=8 duration=60 dt=0.1 levels="1 3" out=out/bench_levels ka=0.08 tmem="" far="" threads=1
-while getopts "b:n:g:d:t:l:o:a:m:f:j:" opt; do
+build=build/release n=25 g=8 duration=60 dt=0.1 levels="1 3" out=out/bench_levels ka=0.08 tmem="" far="" ref="" threads=1
+while getopts "b:n:g:d:t:l:o:a:m:f:r:j:" opt; do
   case $opt in
     b) build=$OPTARG ;; n) n=$OPTARG ;; g) g=$OPTARG ;; d) duration=$OPTARG ;; t) dt=$OPTARG ;;
-    l) levels=$OPTARG ;; o) out=$OPTARG ;; a) ka=$OPTARG ;; m) tmem=$OPTARG ;; f) far=$OPTARG ;; j) threads=$OPTARG ;;
+    l) levels=$OPTARG ;; o) out=$OPTARG ;; a) ka=$OPTARG ;; m) tmem=$OPTARG ;; f) far=$OPTARG ;; r) ref=$OPTARG ;; j) threads=$OPTARG ;;
     *) echo "run_levels.sh: unknown option; see the usage at the top of $0" >&2; exit 2 ;;
   esac
 done
@@ -54,6 +58,14 @@ for f in $far; do
     --set time.dt="$dt" --set time.duration="$duration" --set wave.steepness="$ka" \
     --set nonlinear.far_history_lag="$lag" --set nonlinear.far_history_stride="$stride"
   runs="$runs 3f$lag:$stride"
+done
+for lag in $ref; do
+  echo "run_levels.sh: level 3, far history beyond $lag s on the mean wetted surface" >&2
+  OMP_NUM_THREADS=$threads "$sk" run examples/cases/fig06_wigley_fn020_wl12_ka008.toml --quiet --out "$out/level3r$lag" \
+    --set level=3 --set hull.panels_length="$n" --set hull.panels_girth="$g" \
+    --set time.dt="$dt" --set time.duration="$duration" --set wave.steepness="$ka" \
+    --set nonlinear.reference_lag="$lag"
+  runs="$runs 3r$lag"
 done
 if [[ -n $tmem ]]; then
   drv=$build/benchmarks/levels/level3_memory_length
@@ -79,7 +91,7 @@ for l, s in zip(levels, rows):
     prof = s.get("level_profile")
     ptxt = "" if prof is None else ", ".join(f"{k[:-2]} {v:.3g}" for k, v in prof.items() if k.endswith("_s"))
     if prof is not None: ptxt += f", kernels {prof['kernel_evaluations']}"
-    if l.startswith("3f") and ref3 is not None:
+    if l[:2] in ("3f", "3r") and ref3 is not None:
         ptxt += f"; against level 3: heave {100 * (h / ref3[0] - 1):+.3f} %, pitch {100 * (p / ref3[1] - 1):+.3f} %"
     print(f"{l:>9} {s['wetted_panels']:>6} {s['steps']:>5} {s['wall_time_s']:>9.4g} {s['wall_time_s'] / base:>6.2f} "
           f"{s.get('peak_memory_mib', 0):>9.1f} {h:>9.4f} {p:>12.4f}  {ptxt}")

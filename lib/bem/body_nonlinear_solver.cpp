@@ -25,6 +25,74 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+/// One step's sources: the panel centroids with strength −(1/4π) a_j w σ_j and, at speed, the
+/// waterline segment midpoints (z = 0) with w U² N̄_x n_x L_s/(4π g) σ of their panel (derivation of the
+/// line term in convolution_history.cpp); per panel the corners and near-pair data. w: the step's
+/// trapezoidal weight.
+PastSurface make_past_surface(const BemPanels& panels, const BodyNonlinearOptions& options, const Eigen::VectorXd& sigma,
+                              double w, double time) {
+  const Index n = panels.size();
+  constexpr double inv_4pi = 1.0 / (4.0 * pi);
+  const double speed = options.speed;
+  PastSurface past;
+  past.time = time;
+  past.panels = n;
+  std::vector<Vec3> line_point;
+  std::vector<double> line_strength;
+  if (speed != 0.0 && options.waterline_integral && !panels.mesh.waterline.empty()) {
+    const geometry::WaterlineGeometry wl = geometry::waterline_geometry(panels.mesh);
+    for (Index s = 0; s < wl.lengths.size(); ++s) {
+      const int panel = wl.panels[static_cast<std::size_t>(s)];
+      if (panel < 0 || wl.lengths[s] <= 0.0) continue;
+      const double weight =
+          speed * speed * wl.normals(s, 0) * panels.normals(panel, 0) * wl.lengths[s] / (4.0 * pi * options.g);
+      Vec3 c = 0.5 * (wl.start.row(s) + wl.end.row(s)).transpose();
+      c.z() = 0.0;
+      line_point.push_back(c);
+      line_strength.push_back(w * weight * sigma[panel]);
+    }
+  }
+  const auto lines = static_cast<Index>(line_point.size());
+  past.points.resize(n + lines, 3);
+  past.strength.resize(n + lines);
+  past.points.topRows(n) = panels.collocation;
+  past.density = (-inv_4pi * w) * sigma;
+  past.strength.head(n) = panels.areas.cwiseProduct(past.density);
+  past.corners.resize(static_cast<std::size_t>(n));
+  past.near_distance2.resize(n);
+  past.radius.resize(n);
+  for (Index j = 0; j < n; ++j) {
+    const int k = panels.mesh.corner_count(j);
+    const Vec3 centre = panels.collocation.row(j).transpose();
+    std::array<Vec3, 4>& c = past.corners[static_cast<std::size_t>(j)];
+    double radius = 0.0;
+    for (int v = 0; v < k; ++v) {
+      c[static_cast<std::size_t>(v)] = panels.mesh.corner(j, v);
+      radius = std::max(radius, (c[static_cast<std::size_t>(v)] - centre).norm());
+    }
+    if (k == 3) c[3] = c[2];
+    past.near_distance2[j] = std::pow(options.near_ratio * radius, 2);
+    past.radius[j] = radius;
+  }
+  for (Index s = 0; s < lines; ++s) {
+    past.points.row(n + s) = line_point[static_cast<std::size_t>(s)].transpose();
+    past.strength[n + s] = line_strength[static_cast<std::size_t>(s)];
+  }
+  return past;
+}
+
+/// Whether a near pair (point p, panel k of s at the horizontal shift U·lag) takes the adaptive rule:
+/// only when the past panel is many acceptance cells wide (its longest side beyond threshold ×
+/// resolution × a lower bound of its image distance).
+bool needs_adaptive(const BodyNonlinearOptions& o, const PastSurface& s, Index k, const Vec3& p, double shift) {
+  const auto& v = s.corners[static_cast<std::size_t>(k)];
+  const double side = std::max({(v[1] - v[0]).norm(), (v[2] - v[3]).norm(), (v[3] - v[0]).norm(), (v[2] - v[1]).norm()});
+  const Vec3 c = 0.25 * (v[0] + v[1] + v[2] + v[3]);
+  const double dx = p.x() - c.x() + shift, dy = p.y() - c.y(), dz = p.z() + c.z();
+  const double rho = std::max(std::sqrt(dx * dx + dy * dy + dz * dz) - s.radius[k], -p.z());
+  return side > o.near_adaptive_threshold * o.near_resolution * rho;
+}
+
 }  // namespace
 
 std::vector<std::pair<int, double>> memory_terms(const BodyNonlinearOptions& options, int M) {
@@ -91,7 +159,20 @@ BodyNonlinearSolver::BodyNonlinearSolver(const BodyNonlinearOptions& options) : 
                  "level 3: far-history stride {} must be an odd number of steps in 1 … 99 (a block's middle step "
                  "stands for it)",
                  options.far_history_stride);
+  SEAKEEP_VERIFY(!std::isnan(options.reference_lag) && options.reference_lag >= options.dt * (1.0 - 1e-12),
+                 "level 3: reference far-history lag T_ref = {} s must be at least one step dt = {} s (+inf: off, "
+                 "every past surface where it was)",
+                 options.reference_lag, options.dt);
   past_.reserve(static_cast<std::size_t>(options.steps) + 1);
+}
+
+void BodyNonlinearSolver::set_reference_surface(const geometry::PanelMesh& reference) {
+  if (!std::isfinite(options_.reference_lag)) return;
+  SEAKEEP_VERIFY(past_.empty(), "level 3: the reference surface is set after {} steps; set it before the first",
+                 past_.size());
+  reference_ = prepare_panels(reference);
+  reference_sources_ = make_past_surface(reference_, options_, Eigen::VectorXd::Zero(reference_.size()), 0.0, 0.0);
+  reference_cache_.assign(static_cast<std::size_t>(options_.steps) + 1, Eigen::MatrixXd());
 }
 
 void BodyNonlinearSolver::set_surface(const geometry::PanelMesh& wetted) {
@@ -132,24 +213,24 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   Eigen::VectorXd memory_x = Eigen::VectorXd::Zero(moving ? n : 0);
   const green::TransientKernelTable* table = options_.kernel_table;
   // The past surfaces taken and their weights (T_mem, the far-history blocks; all at 1 by default).
-  const std::vector<std::pair<int, double>> terms = memory_terms(options_, M);
+  // Beyond T_ref (when set) the terms go to the reference far history instead.
+  std::vector<std::pair<int, double>> terms = memory_terms(options_, M);
+  std::vector<std::pair<int, double>> reference_terms;
+  if (std::isfinite(options_.reference_lag)) {
+    SEAKEEP_VERIFY(reference_.size() > 0, "level 3: reference far history (T_ref = {} s) without a reference surface",
+                   options_.reference_lag);
+    const int direct_lags = static_cast<int>(std::floor(options_.reference_lag / dt * (1.0 + 1e-12)));
+    const auto split = std::partition_point(terms.begin(), terms.end(),
+                                            [&](const std::pair<int, double>& t) { return M - t.first > direct_lags; });
+    reference_terms.assign(terms.begin(), split);
+    terms.erase(terms.begin(), split);
+  }
   const auto term_count = static_cast<Index>(terms.size());
   std::size_t evaluations = 0;
   for (const auto& [m, factor] : terms) evaluations += static_cast<std::size_t>(past_[static_cast<std::size_t>(m)].points.rows());
   evaluations *= static_cast<std::size_t>(n);
   const bool adaptive = options_.near_adaptive;
   const double resolution = options_.near_resolution;
-  // A near pair is integrated adaptively only when the past panel is many acceptance cells wide
-  // (its longest side beyond threshold × resolution × a lower bound of its image distance).
-  const double threshold = options_.near_adaptive_threshold;
-  const auto needs_adaptive = [&](const PastSurface& s, Index k, const Vec3& p, double shift) {
-    const auto& v = s.corners[static_cast<std::size_t>(k)];
-    const double side = std::max({(v[1] - v[0]).norm(), (v[2] - v[3]).norm(), (v[3] - v[0]).norm(), (v[2] - v[1]).norm()});
-    const Vec3 c = 0.25 * (v[0] + v[1] + v[2] + v[3]);
-    const double dx = p.x() - c.x() + shift, dy = p.y() - c.y(), dz = p.z() + c.z();
-    const double rho = std::max(std::sqrt(dx * dx + dy * dy + dz * dz) - s.radius[k], -p.z());
-    return side > threshold * resolution * rho;
-  };
   std::size_t extra = 0;
   if (M > 0) {
 #pragma omp parallel for schedule(dynamic, 4) reduction(+ : extra)
@@ -171,7 +252,7 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
           const double dx = p.x() - s.points(k, 0) + shift, dy = p.y() - s.points(k, 1);
           const double z = p.z() + s.points(k, 2);
           if (adaptive && k < s.panels && dx * dx + dy * dy + z * z < s.near_distance2[k] &&
-              needs_adaptive(s, k, p, shift)) {
+              needs_adaptive(options_, s, k, p, shift)) {
             // A near pair: the kernel integrated over the past panel, not taken at its centroid.
             double pn = 0.0, pp = 0.0, px = 0.0;
             extra += detail::adaptive_panel_rule(s.corners[static_cast<std::size_t>(k)], p, shift, resolution,
@@ -217,6 +298,7 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
     }
   }
   evaluations_ += evaluations + extra;
+  if (!reference_terms.empty()) add_reference_history(reference_terms, M, memory_n, memory_phi, memory_x);
   timings_.coefficients += seconds_since(start);
 
   start = Clock::now();
@@ -230,57 +312,42 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   convolution_ = memory_phi;
   if (moving) out.gradient_x = rankine_.gradient_x * sigma + memory_x;
 
-  // Keep σ^M with this step's geometry: panel centroids and, at speed, the waterline segments
-  // (derivation of the line term in convolution_history.cpp).
-  const double w = (M == 0 ? 0.5 : 1.0) * dt;
-  constexpr double inv_4pi = 1.0 / (4.0 * pi);
-  PastSurface past;
-  past.time = M * dt;
-  past.panels = n;
-  std::vector<Vec3> line_point;
-  std::vector<double> line_strength;
-  if (moving && options_.waterline_integral && !panels_.mesh.waterline.empty()) {
-    const geometry::WaterlineGeometry wl = geometry::waterline_geometry(panels_.mesh);
-    for (Index s = 0; s < wl.lengths.size(); ++s) {
-      const int panel = wl.panels[static_cast<std::size_t>(s)];
-      if (panel < 0 || wl.lengths[s] <= 0.0) continue;
-      const double weight = speed * speed * wl.normals(s, 0) * panels_.normals(panel, 0) * wl.lengths[s] / (4.0 * pi * g);
-      Vec3 c = 0.5 * (wl.start.row(s) + wl.end.row(s)).transpose();
-      c.z() = 0.0;
-      line_point.push_back(c);
-      line_strength.push_back(w * weight * sigma[panel]);
+  // Keep σ^M with this step's geometry: panel centroids and, at speed, the waterline segments.
+  PastSurface past = make_past_surface(panels_, options_, sigma, (M == 0 ? 0.5 : 1.0) * dt, M * dt);
+  const Index lines = past.points.rows() - n;
+  if (reference_.size() > 0) {
+    // The reference far history, ship frame: each panel's strength spread over the reference panels
+    // by the transpose of carry_to_points' fit at its centroid (carry_weights), which keeps the total
+    // and the first moment along the reference surface (the source's position to first order but for
+    // its offset normal to the surface); each waterline segment's onto the nearest reference segment
+    // (onto the nearest panel when the reference has none).
+    const PastSurface& r = reference_sources_;
+    const Index rn = r.panels, rk = r.points.rows();
+    past.reference_strength = Eigen::VectorXd::Zero(rk);
+    past.reference_strength.head(rn) =
+        carry_weights(reference_.collocation, reference_.normals, panels_.collocation, panels_.normals).transpose() *
+        past.strength.head(n);
+    for (Index k = n; k < past.points.rows(); ++k) {
+      const bool line = rk > rn;
+      const Index begin = line ? rn : 0, end = line ? rk : rn;
+      Index best = begin;
+      double best_d2 = std::numeric_limits<double>::infinity();
+      for (Index j = begin; j < end; ++j) {
+        const double d2 = (r.points.row(j) - past.points.row(k)).squaredNorm();
+        if (d2 < best_d2) {
+          best_d2 = d2;
+          best = j;
+        }
+      }
+      past.reference_strength[best] += past.strength[k];
     }
-  }
-  const auto lines = static_cast<Index>(line_point.size());
-  past.points.resize(n + lines, 3);
-  past.strength.resize(n + lines);
-  past.points.topRows(n) = panels_.collocation;
-  past.density = (-inv_4pi * w) * sigma;
-  past.strength.head(n) = panels_.areas.cwiseProduct(past.density);
-  past.corners.resize(static_cast<std::size_t>(n));
-  past.near_distance2.resize(n);
-  past.radius.resize(n);
-  for (Index j = 0; j < n; ++j) {
-    const int k = panels_.mesh.corner_count(j);
-    const Vec3 centre = panels_.collocation.row(j).transpose();
-    std::array<Vec3, 4>& c = past.corners[static_cast<std::size_t>(j)];
-    double radius = 0.0;
-    for (int v = 0; v < k; ++v) {
-      c[static_cast<std::size_t>(v)] = panels_.mesh.corner(j, v);
-      radius = std::max(radius, (c[static_cast<std::size_t>(v)] - centre).norm());
-    }
-    if (k == 3) c[3] = c[2];
-    past.near_distance2[j] = std::pow(options_.near_ratio * radius, 2);
-    past.radius[j] = radius;
-  }
-  for (Index s = 0; s < lines; ++s) {
-    past.points.row(n + s) = line_point[static_cast<std::size_t>(s)].transpose();
-    past.strength[n + s] = line_strength[static_cast<std::size_t>(s)];
   }
   // Per point (panels and waterline segments) its 3 coordinates and strength; per panel its density,
   // 4 corners (12), near-pair distance and radius (15).
-  bytes_ += (static_cast<std::size_t>(n + lines) * 4 + static_cast<std::size_t>(n) * 15) * sizeof(double);
-  if (bytes_ > options_.memory_budget_bytes) {
+  bytes_ += (static_cast<std::size_t>(n + lines) * 4 + static_cast<std::size_t>(n) * 15 +
+             static_cast<std::size_t>(past.reference_strength.size())) *
+            sizeof(double);
+  if (bytes_ + reference_bytes_ > options_.memory_budget_bytes) {
     // A memory-budget refusal (exit status 9, docs/robustness.md), as the estimate before the run gives.
     throw ResourceError(fmt::format("level 3: the past surfaces take {:.1f} MiB, over the budget of {:.1f} MiB at step {}",
                                     static_cast<double>(bytes_) / 1048576.0,
@@ -289,6 +356,109 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   past_.push_back(std::move(past));
   timings_.solve += seconds_since(start);
   return out;
+}
+
+const Eigen::MatrixXd& BodyNonlinearSolver::reference_coefficients(int lag) {
+  Eigen::MatrixXd& c = reference_cache_[static_cast<std::size_t>(lag)];
+  if (c.size() != 0) return c;
+  // The memory kernel between the reference collocation points and the reference source points
+  // at this lag, per unit strength, as step() takes it between current and past points (the same
+  // near-pair rule), and its gradient at the field point: Gf_t, ∂/∂x, ∂/∂y, ∂/∂z.
+  const PastSurface& s = reference_sources_;
+  const Index nr = reference_.size(), kr = s.points.rows();
+  const double t = lag * options_.dt, g = options_.g, shift = options_.speed * t;
+  const green::TransientKernelTable* table = options_.kernel_table;
+  const auto kernel = [&](double r, double z) {
+    return table != nullptr ? table->evaluate_memory(r, z, t, g) : green::transient_green(r, z, t, g);
+  };
+  c.resize(4 * nr, kr);
+  std::size_t extra = 0;
+#pragma omp parallel for schedule(dynamic, 4) reduction(+ : extra)
+  for (Index i = 0; i < nr; ++i) {
+    const Vec3 p = reference_.collocation.row(i).transpose();
+    for (Index k = 0; k < kr; ++k) {
+      const double dx = p.x() - s.points(k, 0) + shift, dy = p.y() - s.points(k, 1);
+      const double z = p.z() + s.points(k, 2);
+      double v[4] = {0.0, 0.0, 0.0, 0.0};
+      if (options_.near_adaptive && k < s.panels && dx * dx + dy * dy + z * z < s.near_distance2[k] &&
+          needs_adaptive(options_, s, k, p, shift)) {
+        extra += detail::adaptive_panel_rule(s.corners[static_cast<std::size_t>(k)], p, shift, options_.near_resolution,
+                                             [&](const Vec3& q, double w) {
+                                               const double ex = p.x() - q.x() + shift, ey = p.y() - q.y();
+                                               const double rr = std::hypot(ex, ey);
+                                               const green::TransientGreen kk = kernel(rr, p.z() + q.z());
+                                               v[0] += w * kk.Gf_t;
+                                               if (rr > 0.0) {
+                                                 v[1] += w * kk.dGft_dR * ex / rr;
+                                                 v[2] += w * kk.dGft_dR * ey / rr;
+                                               }
+                                               v[3] += w * kk.dGft_dZ;
+                                             });
+        for (double& x : v) x /= reference_.areas[k];  // per unit strength: strength = density × area
+      } else {
+        const double r = table != nullptr ? std::sqrt(dx * dx + dy * dy) : std::hypot(dx, dy);
+        const green::TransientGreen kk = kernel(r, z);
+        v[0] = kk.Gf_t;
+        if (r > 0.0) {
+          v[1] = kk.dGft_dR * dx / r;
+          v[2] = kk.dGft_dR * dy / r;
+        }
+        v[3] = kk.dGft_dZ;
+      }
+      for (int q = 0; q < 4; ++q) c(q * nr + i, k) = v[q];
+    }
+  }
+  // Counted once per lag: a lag rebuilt after restore_state() was counted before the save.
+  if (reference_counted_.size() != reference_cache_.size()) reference_counted_.resize(reference_cache_.size(), 0);
+  if (reference_counted_[static_cast<std::size_t>(lag)] == 0) {
+    evaluations_ += static_cast<std::size_t>(nr * kr) + extra;
+    reference_counted_[static_cast<std::size_t>(lag)] = 1;
+  }
+  reference_bytes_ += static_cast<std::size_t>(c.size()) * sizeof(double);
+  if (bytes_ + reference_bytes_ > options_.memory_budget_bytes) {
+    throw ResourceError(fmt::format("level 3: the past surfaces and the reference far history's coefficients take "
+                                    "{:.1f} MiB, over the budget of {:.1f} MiB at lag {} steps",
+                                    static_cast<double>(bytes_ + reference_bytes_) / 1048576.0,
+                                    static_cast<double>(options_.memory_budget_bytes) / 1048576.0, lag));
+  }
+  return c;
+}
+
+void BodyNonlinearSolver::add_reference_history(const std::vector<std::pair<int, double>>& terms, int M,
+                                                Eigen::VectorXd& memory_n, Eigen::VectorXd& memory_phi,
+                                                Eigen::VectorXd& memory_x) {
+  const Index nr = reference_.size();
+  for (const auto& [m, factor] : terms) reference_coefficients(M - m);
+  // Σ over the terms of factor · C(lag) s̄^m at the reference points, rows in chunks over the threads
+  // (each row summed in the terms' order whatever the thread count).
+  Eigen::VectorXd sums = Eigen::VectorXd::Zero(4 * nr);
+  constexpr Index chunk = 64;
+  const Index chunks = (4 * nr + chunk - 1) / chunk;
+#pragma omp parallel for schedule(static)
+  for (Index b = 0; b < chunks; ++b) {
+    const Index r0 = b * chunk, len = std::min(chunk, 4 * nr - r0);
+    for (const auto& [m, factor] : terms) {
+      const Eigen::MatrixXd& c = reference_cache_[static_cast<std::size_t>(M - m)];
+      sums.segment(r0, len).noalias() +=
+          c.middleRows(r0, len) * (factor * past_[static_cast<std::size_t>(m)].reference_strength);
+    }
+  }
+  // To the current points: the local linear fit of carry_to_points (ship frame) of Gf_t's sum, its
+  // gradient and the reference points themselves, so that φ(x) = φ̄ + ∇φ̄ · (x − x̄) with x̄ the
+  // fitted foot point on the reference surface (first order in the point's offset from it).
+  Eigen::MatrixXd values(nr, 7);
+  for (int q = 0; q < 4; ++q) values.col(q) = sums.segment(q * nr, nr);
+  values.rightCols(3) = reference_.collocation;
+  const Eigen::MatrixXd carried =
+      carry_to_points(reference_.collocation, reference_.normals, values, panels_.collocation, panels_.normals);
+  const bool moving = options_.speed != 0.0;
+  for (Index i = 0; i < panels_.size(); ++i) {
+    const Vec3 gradient = carried.block<1, 3>(i, 1).transpose();
+    const Vec3 offset = panels_.collocation.row(i).transpose() - carried.block<1, 3>(i, 4).transpose();
+    memory_phi[i] += carried(i, 0) + gradient.dot(offset);
+    memory_n[i] += gradient.dot(panels_.normals.row(i).transpose());
+    if (moving) memory_x[i] += gradient.x();
+  }
 }
 
 void BodyNonlinearSolver::save_state(StateWriter& out) const {
@@ -304,6 +474,7 @@ void BodyNonlinearSolver::save_state(StateWriter& out) const {
   out.put(options_.memory_length);
   out.put(options_.far_history_lag);
   out.put(static_cast<std::int64_t>(options_.far_history_stride));
+  out.put(options_.reference_lag);
   out.put(static_cast<std::int64_t>(surface_set_));
   if (surface_set_) geometry::save_mesh(out, panels_.mesh);
   out.put(static_cast<std::int64_t>(past_.size()));
@@ -320,10 +491,14 @@ void BodyNonlinearSolver::save_state(StateWriter& out) const {
     out.put(p.radius);
     out.put(static_cast<std::int64_t>(p.panels));
     out.put(p.time);
+    out.put(p.reference_strength);
   }
   out.put(convolution_);
   out.put(static_cast<std::int64_t>(bytes_));
   out.put(static_cast<std::int64_t>(evaluations_));
+  Eigen::VectorXd counted(static_cast<Index>(reference_counted_.size()));
+  for (std::size_t l = 0; l < reference_counted_.size(); ++l) counted[static_cast<Index>(l)] = reference_counted_[l];
+  out.put(counted);
   out.put(timings_.rankine);
   out.put(timings_.coefficients);
   out.put(timings_.solve);
@@ -342,6 +517,7 @@ void BodyNonlinearSolver::restore_state(StateReader& in) {
   in.expect("level-3 memory length T_mem", options_.memory_length);
   in.expect("level-3 far-history lag T_far", options_.far_history_lag);
   in.expect("level-3 far-history stride", static_cast<std::int64_t>(options_.far_history_stride));
+  in.expect("level-3 reference far-history lag T_ref", options_.reference_lag);
   const bool surface = in.get_int() != 0;
   geometry::PanelMesh mesh;
   if (surface) mesh = geometry::restore_mesh(in, "the level-3 wetted mesh");
@@ -373,10 +549,16 @@ void BodyNonlinearSolver::restore_state(StateReader& in) {
     in.expect("a past surface's panel count", static_cast<std::int64_t>(n));
     p.panels = n;
     p.time = in.get_double();
+    p.reference_strength = in.get_matrix("a past surface's reference strengths", reference_sources_.points.rows(), 1);
   }
   Eigen::VectorXd convolution = in.get_matrix();
   const std::int64_t bytes = in.get_int();
   const std::int64_t evaluations = in.get_int();
+  const Eigen::MatrixXd counted = in.get_matrix();
+  if (counted.size() != 0 && counted.size() != static_cast<Index>(options_.steps) + 1) {
+    throw CheckpointError(fmt::format("{}: {} lags of the reference far history for a level-3 run of {} steps", in.what(),
+                                      counted.size(), options_.steps));
+  }
   BodyNonlinearTimings timings;
   timings.rankine = in.get_double();
   timings.coefficients = in.get_double();
@@ -395,6 +577,8 @@ void BodyNonlinearSolver::restore_state(StateReader& in) {
   convolution_ = std::move(convolution);
   bytes_ = static_cast<std::size_t>(bytes);
   evaluations_ = static_cast<std::size_t>(evaluations);
+  reference_counted_.assign(static_cast<std::size_t>(counted.size()), 0);
+  for (Index l = 0; l < counted.size(); ++l) reference_counted_[static_cast<std::size_t>(l)] = counted(l) != 0.0 ? 1 : 0;
   timings_ = timings;
 }
 
@@ -420,83 +604,153 @@ Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eige
   return out;
 }
 
-Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_normals, const Eigen::MatrixXd& values,
-                                const Points& to_points, const Points& to_normals, int neighbours, double min_spread) {
+namespace {
+
+/// One target's fit in carry_to_points: its neighbours (nearest first, the first k used), its
+/// tangent basis and the weighted normal equations in the basis (1, offset·t1, offset·t2).
+struct CarryFit {
+  std::vector<std::pair<double, Index>> near;  ///< (distance², source point)
+  std::size_t k = 0;
+  bool coincident = false;  ///< near[0] coincides with the target: its values are taken
+  bool linear = false;      ///< the linear fit is determined (else inverse-distance weighting)
+  Vec3 t1, t2;
+  Eigen::Matrix3d normal_matrix;
+  Eigen::LDLT<Eigen::Matrix3d> ldlt;
+  /// Neighbour a's offset from the target in the fit's basis and its weight 1/d².
+  [[nodiscard]] Eigen::Vector3d basis(const Points& from_points, const Vec3& c, std::size_t a) const {
+    const Vec3 d = from_points.row(near[a].second).transpose() - c;
+    return {1.0, d.dot(t1), d.dot(t2)};
+  }
+};
+
+void check_carry(const Points& from_points, const Points& from_normals, Index values, const Points& to_points,
+                 const Points& to_normals, int neighbours, double min_spread) {
   const Index nf = from_points.rows();
-  const Index nt = to_points.rows();
-  SEAKEEP_VERIFY(nf > 0 && values.rows() == nf && from_normals.rows() == nf && to_normals.rows() == nt,
+  SEAKEEP_VERIFY(nf > 0 && values == nf && from_normals.rows() == nf && to_normals.rows() == to_points.rows(),
                  "carry_to_points: {} source points, {} values, {} source normals; {} targets, {} target normals", nf,
-                 values.rows(), from_normals.rows(), nt, to_normals.rows());
+                 values, from_normals.rows(), to_points.rows(), to_normals.rows());
   SEAKEEP_VERIFY(neighbours >= 3, "carry_to_points: {} neighbours, at least 3 are needed for a linear fit", neighbours);
   SEAKEEP_VERIFY(min_spread >= 0.0 && min_spread <= 1.0, "carry_to_points: spread ratio {} is not in [0, 1]", min_spread);
+}
+
+/// The squared distance within which a target coincides with a source point (1e-9 of the surface's size).
+double coincident_distance2(const Points& from_points) {
   const double size = (from_points.colwise().maxCoeff() - from_points.colwise().minCoeff()).norm();
-  const double coincident2 = std::pow(1e-9 * std::max(size, 1.0), 2);
-  Eigen::MatrixXd out(nt, values.cols());
-  std::vector<std::pair<double, Index>> near;
-  near.reserve(static_cast<std::size_t>(nf));
-  for (Index i = 0; i < nt; ++i) {
+  return std::pow(1e-9 * std::max(size, 1.0), 2);
+}
+
+void fit_target(const Points& from_points, const Points& from_normals, const Vec3& c, const Vec3& nc, int neighbours,
+                double min_spread, double coincident2, CarryFit& fit) {
+  const Index nf = from_points.rows();
+  std::vector<std::pair<double, Index>>& near = fit.near;
+  near.clear();
+  for (Index j = 0; j < nf; ++j) {
+    if (from_normals.row(j).dot(nc.transpose()) <= 0.3) continue;  // the other side of a thin surface
+    near.emplace_back((from_points.row(j).transpose() - c).squaredNorm(), j);
+  }
+  if (near.empty()) {  // no source on this side: take the nearest of all
+    for (Index j = 0; j < nf; ++j) near.emplace_back((from_points.row(j).transpose() - c).squaredNorm(), j);
+  }
+  const auto wanted = static_cast<std::size_t>(neighbours);
+  const std::size_t most = std::min(std::max(wanted, max_carry_neighbours), near.size());
+  std::size_t k = std::min(wanted, near.size());
+  std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(min_spread > 0.0 ? most : k), near.end());
+  fit.coincident = near.front().first <= coincident2;
+  fit.k = 1;
+  if (fit.coincident) return;
+  // Tangent-plane coordinates about the target; weights 1/d² favour the closest points.
+  Vec3 t1 = std::abs(nc.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  fit.t1 = (t1 - t1.dot(nc) * nc).normalized();
+  fit.t2 = nc.cross(fit.t1);
+  // The weighted normal equations of the fit, one neighbour at a time.
+  Eigen::Matrix3d& normal_matrix = fit.normal_matrix;
+  normal_matrix.setZero();
+  const auto add = [&](std::size_t a) {
+    const Eigen::Vector3d basis = fit.basis(from_points, c, a);
+    normal_matrix += (1.0 / near[a].first) * basis * basis.transpose();
+  };
+  for (std::size_t a = 0; a < k; ++a) add(a);
+  // The fit's gradient is determined along both tangent directions only if the neighbours spread
+  // along both: the weighted covariance of their tangent offsets (the gradient block of the normal
+  // matrix, less the mean) must have its smaller eigenvalue ≥ min_spread × its larger. Where it has
+  // not (the nearest points lie along one line: on a mesh whose panels lie closer along the girth
+  // than the stations do, one station's), the next-nearest points are added until it has, or
+  // max(neighbours, max_carry_neighbours) are used.
+  const auto spread_enough = [&] {
+    const double total = normal_matrix(0, 0);
+    const Eigen::Vector2d mean = normal_matrix.block<2, 1>(1, 0) / total;
+    const Eigen::Matrix2d spread = normal_matrix.block<2, 2>(1, 1) / total - mean * mean.transpose();
+    const Eigen::Vector2d lambda =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread, Eigen::EigenvaluesOnly).eigenvalues();
+    return lambda(0) >= min_spread * lambda(1);
+  };
+  while (min_spread > 0.0 && k < most && !spread_enough()) add(k++);
+  fit.k = k;
+  fit.ldlt.compute(normal_matrix);
+  const double scale = normal_matrix.diagonal().maxCoeff();
+  const double smallest = fit.ldlt.vectorD().cwiseAbs().minCoeff();
+  fit.linear = k >= 3 && fit.ldlt.info() == Eigen::Success && smallest > 1e-10 * scale;
+}
+
+}  // namespace
+
+Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_normals, const Eigen::MatrixXd& values,
+                                const Points& to_points, const Points& to_normals, int neighbours, double min_spread) {
+  check_carry(from_points, from_normals, values.rows(), to_points, to_normals, neighbours, min_spread);
+  const double coincident2 = coincident_distance2(from_points);
+  Eigen::MatrixXd out(to_points.rows(), values.cols());
+  CarryFit fit;
+  fit.near.reserve(static_cast<std::size_t>(from_points.rows()));
+  for (Index i = 0; i < to_points.rows(); ++i) {
     const Vec3 c = to_points.row(i).transpose();
-    const Vec3 nc = to_normals.row(i).transpose();
-    near.clear();
-    for (Index j = 0; j < nf; ++j) {
-      if (from_normals.row(j).dot(nc.transpose()) <= 0.3) continue;  // the other side of a thin surface
-      near.emplace_back((from_points.row(j).transpose() - c).squaredNorm(), j);
-    }
-    if (near.empty()) {  // no source on this side: take the nearest of all
-      for (Index j = 0; j < nf; ++j) near.emplace_back((from_points.row(j).transpose() - c).squaredNorm(), j);
-    }
-    const auto wanted = static_cast<std::size_t>(neighbours);
-    const std::size_t most = std::min(std::max(wanted, max_carry_neighbours), near.size());
-    std::size_t k = std::min(wanted, near.size());
-    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(min_spread > 0.0 ? most : k), near.end());
-    if (near.front().first <= coincident2) {
-      out.row(i) = values.row(near.front().second);
+    fit_target(from_points, from_normals, c, to_normals.row(i).transpose(), neighbours, min_spread, coincident2, fit);
+    if (fit.coincident) {
+      out.row(i) = values.row(fit.near.front().second);
       continue;
     }
-    // Tangent-plane coordinates about the target; weights 1/d² favour the closest points.
-    Vec3 t1 = std::abs(nc.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-    t1 = (t1 - t1.dot(nc) * nc).normalized();
-    const Vec3 t2 = nc.cross(t1);
-    // The weighted normal equations of the fit, in basis (1, offset·t1, offset·t2), and its right-hand
-    // sides, one neighbour at a time.
-    Eigen::Matrix3d normal_matrix = Eigen::Matrix3d::Zero();
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(3, values.cols());
     Eigen::RowVectorXd idw = Eigen::RowVectorXd::Zero(values.cols());
-    const auto add = [&](std::size_t a) {
-      const Index j = near[a].second;
-      const Vec3 d = from_points.row(j).transpose() - c;
-      const double weight = 1.0 / near[a].first;
-      const Eigen::Vector3d basis(1.0, d.dot(t1), d.dot(t2));
-      normal_matrix += weight * basis * basis.transpose();
-      rhs += weight * basis * values.row(j);
+    for (std::size_t a = 0; a < fit.k; ++a) {
+      const Index j = fit.near[a].second;
+      const double weight = 1.0 / fit.near[a].first;
+      rhs += weight * fit.basis(from_points, c, a) * values.row(j);
       idw += weight * values.row(j);
-    };
-    for (std::size_t a = 0; a < k; ++a) add(a);
-    // The fit's gradient is determined along both tangent directions only if the neighbours spread
-    // along both: the weighted covariance of their tangent offsets (the gradient block of the normal
-    // matrix, less the mean) must have its smaller eigenvalue ≥ min_spread × its larger. Where it has
-    // not (the nearest points lie along one line: on a mesh whose panels lie closer along the girth
-    // than the stations do, one station's), the next-nearest points are added until it has, or
-    // max(neighbours, max_carry_neighbours) are used.
-    const auto spread_enough = [&] {
-      const double total = normal_matrix(0, 0);
-      const Eigen::Vector2d mean = normal_matrix.block<2, 1>(1, 0) / total;
-      const Eigen::Matrix2d spread = normal_matrix.block<2, 2>(1, 1) / total - mean * mean.transpose();
-      const Eigen::Vector2d lambda =
-          Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread, Eigen::EigenvaluesOnly).eigenvalues();
-      return lambda(0) >= min_spread * lambda(1);
-    };
-    while (min_spread > 0.0 && k < most && !spread_enough()) add(k++);
-    const Eigen::LDLT<Eigen::Matrix3d> ldlt(normal_matrix);
-    const double scale = normal_matrix.diagonal().maxCoeff();
-    const double smallest = ldlt.vectorD().cwiseAbs().minCoeff();
-    if (k >= 3 && ldlt.info() == Eigen::Success && smallest > 1e-10 * scale) {
-      out.row(i) = ldlt.solve(rhs).row(0);
+    }
+    if (fit.linear) {
+      out.row(i) = fit.ldlt.solve(rhs).row(0);
     } else {
-      out.row(i) = idw / normal_matrix(0, 0);  // collinear neighbours: inverse-distance weighting
+      out.row(i) = idw / fit.normal_matrix(0, 0);  // collinear neighbours: inverse-distance weighting
     }
   }
   return out;
+}
+
+Eigen::SparseMatrix<double, Eigen::RowMajor> carry_weights(const Points& from_points, const Points& from_normals,
+                                                           const Points& to_points, const Points& to_normals,
+                                                           int neighbours, double min_spread) {
+  check_carry(from_points, from_normals, from_points.rows(), to_points, to_normals, neighbours, min_spread);
+  const double coincident2 = coincident_distance2(from_points);
+  std::vector<Eigen::Triplet<double>> entries;
+  CarryFit fit;
+  fit.near.reserve(static_cast<std::size_t>(from_points.rows()));
+  for (Index i = 0; i < to_points.rows(); ++i) {
+    const Vec3 c = to_points.row(i).transpose();
+    fit_target(from_points, from_normals, c, to_normals.row(i).transpose(), neighbours, min_spread, coincident2, fit);
+    if (fit.coincident) {
+      entries.emplace_back(i, fit.near.front().second, 1.0);
+      continue;
+    }
+    // The fit's value at the target is e0ᵀ M⁻¹ Σ_a w_a b_a v_a, so neighbour a's weight is w_a b_aᵀ M⁻¹ e0.
+    const Eigen::Vector3d m0 = fit.linear ? Eigen::Vector3d(fit.ldlt.solve(Eigen::Vector3d::UnitX())) : Eigen::Vector3d::Zero();
+    for (std::size_t a = 0; a < fit.k; ++a) {
+      const double weight = 1.0 / fit.near[a].first;
+      const double alpha = fit.linear ? weight * fit.basis(from_points, c, a).dot(m0) : weight / fit.normal_matrix(0, 0);
+      entries.emplace_back(i, fit.near[a].second, alpha);
+    }
+  }
+  Eigen::SparseMatrix<double, Eigen::RowMajor> w(to_points.rows(), from_points.rows());
+  w.setFromTriplets(entries.begin(), entries.end());
+  return w;
 }
 
 }  // namespace seakeep::bem

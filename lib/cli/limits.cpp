@@ -43,11 +43,12 @@ constexpr std::size_t allocation_overhead = 16;
 
 }  // namespace
 
-Level3Memory level3_memory(long panels, long waterline_segments, int steps) {
+Level3Memory level3_memory(long panels, long waterline_segments, int steps, bool reference) {
   Level3Memory m;
   m.panels = std::max(0L, panels);
   m.waterline_segments = std::max(0L, waterline_segments);
   m.surfaces = std::max(0, steps) + 1;
+  m.reference = reference;
   const auto n = static_cast<std::size_t>(m.panels);
   const auto points = n + static_cast<std::size_t>(m.waterline_segments);
   // bem::PastSurface (body_nonlinear_solver.cpp, step()): points (K × 3) and strength (K) over the
@@ -58,7 +59,10 @@ Level3Memory level3_memory(long panels, long waterline_segments, int steps) {
   // Per step beside it: the sample simulate() keeps, the model's mesh record and memory force, and the
   // driver's time-series columns (run_case.cpp, 16 doubles).
   const std::size_t others = sizeof(motion::TimeSample) + sizeof(forces::WettedMeshRecord) + sizeof(Vec6) + 16 * sizeof(double);
-  m.per_step = surface + others;
+  // The reference far history (bem::BodyNonlinearSolver::reference_coefficients): the lumped strengths
+  // a step, and one lag's coefficients, 4 N × K (N panels of the mean mesh, K its source points).
+  const std::size_t reference_bytes = reference ? (points + 4 * n * points) * sizeof(double) + allocation_overhead : 0;
+  m.per_step = surface + others + reference_bytes;
   m.history = static_cast<std::size_t>(m.surfaces) * m.per_step;
   m.matrices = 2 * 4 * n * n * sizeof(double);
   return m;
@@ -73,7 +77,8 @@ void check_level3_memory(const Level3Memory& memory, const MemoryBudget& budget,
   const double share = memory.panels > 0 ? static_cast<double>(memory.waterline_segments) / static_cast<double>(memory.panels) : 0.0;
   long lo = 0, hi = std::max(1L, memory.panels);
   auto fits = [&](long n) {
-    return level3_memory(n, std::lround(share * static_cast<double>(n)), memory.surfaces - 1).total() <= budget.bytes;
+    return level3_memory(n, std::lround(share * static_cast<double>(n)), memory.surfaces - 1, memory.reference).total() <=
+           budget.bytes;
   };
   while (lo < hi) {
     const long mid = lo + (hi - lo + 1) / 2;
@@ -91,11 +96,13 @@ void check_level3_memory(const Level3Memory& memory, const MemoryBudget& budget,
                         memory.surfaces - 1, lo);
   throw ResourceError(fmt::format(
       "{}: level 3-4: the history of past wetted surfaces would take {:.1f} MiB ({} surfaces of {} panels{}, {} bytes "
-      "each) and the Rankine systems {:.1f} MiB, {:.1f} MiB in all, over the budget of {:.1f} MiB ({}); {}: shorten "
+      "each{}) and the Rankine systems {:.1f} MiB, {:.1f} MiB in all, over the budget of {:.1f} MiB ({}); {}: shorten "
       "the run (time.duration), use fewer panels (hull.panels_length, hull.panels_girth), or raise the budget",
       source, static_cast<double>(memory.history) / mib, memory.surfaces, memory.panels,
       memory.waterline_segments > 0 ? fmt::format(" and {} waterline segments", memory.waterline_segments) : std::string(),
-      memory.per_step, static_cast<double>(memory.matrices) / mib, static_cast<double>(memory.total()) / mib,
+      memory.per_step,
+      memory.reference ? " with one lag of the reference far history's coefficients (nonlinear.reference_lag)" : "",
+      static_cast<double>(memory.matrices) / mib, static_cast<double>(memory.total()) / mib,
       static_cast<double>(budget.bytes) / mib, budget.source, fit));
 }
 

@@ -338,6 +338,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
   if (c.memory_length) setup.memory_length = *c.memory_length;
   if (c.far_history_lag) setup.far_history_lag = *c.far_history_lag;
   setup.far_history_stride = c.far_history_stride;
+  if (c.reference_lag) setup.reference_lag = *c.reference_lag;
   setup.carry_neighbours = c.carry_neighbours;
   setup.dry_points = c.dry_points == "continued" ? forces::DryPointRule::continued : forces::DryPointRule::zero;
   setup.dt = c.dt;
@@ -381,7 +382,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
     // a side where neighbouring stations keep the full girth count (geometry/panelise.cpp; fewer at
     // collapsing stations), the mean mesh's count where it has more.
     const long panels = std::max(static_cast<long>(info.wetted_panels), 2L * c.panels_length * c.panels_girth);
-    check_level3_memory(level3_memory(panels, segments, info.steps), budget, c.dt, c.source);
+    check_level3_memory(level3_memory(panels, segments, info.steps, c.reference_lag.has_value()), budget, c.dt, c.source);
   }
   // The bar only where someone watches it: a terminal, and not --quiet.
   auto progress = std::make_shared<RunProgress>(args.progress && !args.quiet && isatty(STDERR_FILENO) == 1,
@@ -724,6 +725,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
     };
     fmt::print(summary, "  \"memory_length\": {},\n  \"far_history_lag\": {},\n  \"far_history_stride\": {},\n",
                seconds_or_null(c.memory_length), seconds_or_null(c.far_history_lag), c.far_history_stride);
+    fmt::print(summary, "  \"reference_lag\": {},\n", seconds_or_null(c.reference_lag));
     fmt::print(summary, "  \"carry_neighbours\": {},\n", c.carry_neighbours);
   }
   std::vector<double> height(data[0].size());

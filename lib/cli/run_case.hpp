@@ -68,12 +68,16 @@ struct Level3Memory {
   long panels = 0;              ///< panels per step (the mean wetted mesh's: the re-panelised meshes keep its counts)
   long waterline_segments = 0;  ///< waterline segments per step at forward speed (0 at zero speed)
   int surfaces = 0;             ///< past surfaces the run stores: steps + 1
-  std::size_t per_step = 0;     ///< bytes one accepted step adds [B]
+  bool reference = false;       ///< the reference far history's coefficients are counted
+  std::size_t per_step = 0;     ///< bytes one accepted step adds [B] (with the reference far history: its lag's coefficients too)
   std::size_t history = 0;      ///< surfaces × per_step [B]
   std::size_t matrices = 0;     ///< the Rankine systems [B]
   [[nodiscard]] std::size_t total() const noexcept { return history + matrices; }
 };
-Level3Memory level3_memory(long panels, long waterline_segments, int steps);
+/// reference: the far history on the mean surface (nonlinear.reference_lag) is on; its coefficients,
+/// 4 × points × points doubles a lag, are counted for every step (an upper bound: lags up to T_ref
+/// keep none).
+Level3Memory level3_memory(long panels, long waterline_segments, int steps, bool reference = false);
 
 /// Refuses (seakeep::ResourceError, exit status 9) a level-3/4 run whose level3_memory() exceeds the
 /// budget, before the first step, with the numbers: panels, steps, bytes, the budget and its source,

@@ -37,6 +37,7 @@ bem::BodyNonlinearOptions solver_options(const BodyNonlinearModelOptions& o) {
   s.memory_length = o.memory_length;
   s.far_history_lag = o.far_history_lag;
   s.far_history_stride = o.far_history_stride;
+  s.reference_lag = o.reference_lag;
   return s;
 }
 
@@ -111,6 +112,7 @@ BodyNonlinearForceModel::BodyNonlinearForceModel(const BodyNonlinearModelOptions
     s.kernel_table = table_.get();
     solver_ = bem::BodyNonlinearSolver(s);
   }
+  solver_.set_reference_surface(mean_);  // the far history's reference surface (when reference_lag is set)
   // A∞ of the mean hull until the first accept (the simulation's stability bound reads it).
   solver_.set_surface(mean_);
   body_ = solver_.panels();

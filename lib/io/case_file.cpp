@@ -100,6 +100,8 @@ const std::vector<CaseKey>& case_keys() {
        "far-history coarsening: past wetted surfaces at lags beyond this enter the memory sums in blocks of far_history_stride steps, each by its middle step (an approximation; measured errors and speed-ups in benchmarks/README.md, \"Far-history coarsening\")"},
       {"nonlinear", "far_history_stride", "integer", "", "3", "", "odd, 1 … 99",
        "steps per block of the far-history coarsening (used only with far_history_lag)"},
+      {"nonlinear", "reference_lag", "number", "s", "", "off (every past surface where it was)", "≥ time.dt",
+       "far history on the mean wetted surface: past wetted surfaces at lags beyond this enter the memory sums with their sources moved to the mean wetted surface and coefficients that depend on the lag alone (an approximation; measured errors and speed-ups in benchmarks/README.md, \"Far history on the reference surface\")"},
       {"nonlinear", "carry_neighbours", "integer", "", "6", "", "3 … 32",
        "least number of neighbours of the local linear fit that carries φ to the next step's body-fixed points for ∂φ/∂t (METHOD.md §5); the fit adds the next-nearest where these lie along one line, e.g. one station (docs/validation.md, \"the carry's spread rule\")"},
       {"nonlinear", "dry_points", "string", "", "\"zero\"", "", "zero, continued",
@@ -376,6 +378,13 @@ Case interpret(toml::table& root, const std::string& source, const std::vector<s
            fmt::format("nonlinear.far_history_lag = {} s is shorter than three steps (3 time.dt = {:.6g} s); give at least "
                        "that, or leave it out for the direct sums",
                        *c.far_history_lag, 3.0 * c.dt));
+  }
+  c.reference_lag = r.number("nonlinear", "reference_lag");
+  if (c.reference_lag && !(*c.reference_lag >= c.dt * (1.0 - 1e-12))) {
+    r.fail(r.node("nonlinear", "reference_lag"),
+           fmt::format("nonlinear.reference_lag = {} s is shorter than one step (time.dt = {} s); give at least dt, or "
+                       "leave it out for every past surface where it was",
+                       *c.reference_lag, c.dt));
   }
   if (auto v = r.integer_in("nonlinear", "far_history_stride", 1, 99,
                             " steps (the middle step of each block stands for it)", true)) {

@@ -203,6 +203,7 @@ Prepared prepare(const SimulationSetup& s) {
     o3.body_exact = s.level == forces::Level::body_exact;
     o3.memory_length = s.memory_length;
     o3.far_history_lag = s.far_history_lag;
+    o3.reference_lag = s.reference_lag;
     o3.far_history_stride = s.far_history_stride;
     o3.carry_neighbours = s.carry_neighbours;
     o3.dry_points = s.dry_points;

@@ -42,9 +42,13 @@ struct Run {
 
 /// Prescribed heave ζ = 0.3 sin ωt [m] and pitch θ = 0.02 sin(ωt + 1) [rad] (bow down positive,
 /// about the midship waterline), ω = 1.045 rad/s: the encounter frequency of λ/L 1.2 at Fn 0.2.
-/// far_lag, stride: the far-history coarsening (+∞: off).
+/// far_lag, stride: the far-history coarsening (+∞: off); reference_lag: the far history on the
+/// mean wetted surface (+∞: off); scale: a factor on the pose's amplitudes, not on the velocities of
+/// the body condition (0: the hull held at rest with the oscillation's velocities on it); steady: the
+/// body condition also carries the stream U n_x (the steady flow past the hull at speed).
 Run run(double speed, double memory_length, int steps, double dt,
-        double far_lag = std::numeric_limits<double>::infinity(), int stride = 3) {
+        double far_lag = std::numeric_limits<double>::infinity(), int stride = 3,
+        double reference_lag = std::numeric_limits<double>::infinity(), double scale = 1.0, bool steady = false) {
   const geometry::WigleyHull hull;
   bem::BodyNonlinearOptions o;
   o.dt = dt;
@@ -54,15 +58,18 @@ Run run(double speed, double memory_length, int steps, double dt,
   o.memory_length = memory_length;
   o.far_history_lag = far_lag;
   o.far_history_stride = stride;
+  o.reference_lag = reference_lag;
   bem::BodyNonlinearSolver solver(o);
+  solver.set_reference_surface(geometry::panelise_below(hull, geometry::calm_water(), Pose{}, {8, 2}));
   constexpr double omega = 1.045;
   Run out;
   out.heave.resize(steps + 1);
   out.pitch.resize(steps + 1);
   for (int m = 0; m <= steps; ++m) {
     const double t = m * dt;
-    const double zeta = 0.3 * std::sin(omega * t), zeta_t = 0.3 * omega * std::cos(omega * t);
-    const double theta = 0.02 * std::sin(omega * t + 1.0), theta_t = 0.02 * omega * std::cos(omega * t + 1.0);
+    // The pose scaled, the body condition not: at scale 0 the oscillation's velocities on the hull at rest.
+    const double zeta = scale * 0.3 * std::sin(omega * t), zeta_t = 0.3 * omega * std::cos(omega * t);
+    const double theta = scale * 0.02 * std::sin(omega * t + 1.0), theta_t = 0.02 * omega * std::cos(omega * t + 1.0);
     Pose pose;
     pose.rotation = Eigen::AngleAxisd(theta, Vec3::UnitY()).toRotationMatrix();
     pose.translation = Vec3(0.0, 0.0, zeta);
@@ -72,7 +79,7 @@ Run run(double speed, double memory_length, int steps, double dt,
     for (Index i = 0; i < p.size(); ++i) {
       const Vec3 x = p.collocation.row(i).transpose() - pose.translation;
       const Vec3 v = Vec3(0.0, 0.0, zeta_t) + Vec3(0.0, theta_t, 0.0).cross(x);
-      vn[i] = v.dot(p.normals.row(i).transpose());
+      vn[i] = v.dot(p.normals.row(i).transpose()) + (steady ? speed * p.normals(i, 0) : 0.0);
     }
     const bem::StepPotential s = solver.step(vn);
     const Eigen::VectorXd phi = s.impulsive + s.memory;
@@ -308,4 +315,94 @@ TEST_CASE("The table's memory evaluation gives evaluate()'s Gf_t, dGft/dR, dGft/
   INFO((t.uses_avx2() ? "AVX2" : "SSE2") << " near patches; " << differ << " of " << compared << " differ");
   CHECK(differ == 0);
   CHECK(t.evaluate_memory(3.0, -1.0, 0.0).Gf_t == 0.0);  // zero lag: no memory
+}
+
+TEST_CASE("Reference far history: on the hull at rest it gives the direct sums to rounding; beyond the record, bit for bit",
+          "[bem][level3]") {
+  // The hull held at rest (scale 0) at Fn 0.2 with the steady stream and the oscillation's velocities
+  // in its body condition: every wetted surface is the reference surface, so moving the sources
+  // there changes nothing and only the order of the sums differs.
+  const double inf = std::numeric_limits<double>::infinity();
+  constexpr int steps = 30;
+  constexpr double dt = 0.4, speed = 6.264;
+  const Run direct = run(speed, inf, steps, dt, inf, 3, inf, 0.0, true);
+  const Run ref = run(speed, inf, steps, dt, inf, 3, 2.0, 0.0, true);
+  const double scale_h = direct.heave.cwiseAbs().maxCoeff(), scale_p = direct.pitch.cwiseAbs().maxCoeff();
+  INFO("largest differences: heave " << (direct.heave - ref.heave).cwiseAbs().maxCoeff() / scale_h << ", pitch "
+                                     << (direct.pitch - ref.pitch).cwiseAbs().maxCoeff() / scale_p);
+  CHECK((direct.heave - ref.heave).cwiseAbs().maxCoeff() <= 1e-9 * scale_h);
+  CHECK((direct.pitch - ref.pitch).cwiseAbs().maxCoeff() <= 1e-9 * scale_p);
+  CHECK(ref.evaluations < direct.evaluations / 2);
+  // T_ref at or beyond the record: no reference terms, the direct sums bit for bit.
+  const Run off = run(speed, inf, steps, dt, inf, 3, steps * dt, 1.0, true);
+  const Run moving = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true);
+  CHECK(off.heave == moving.heave);
+  CHECK(off.pitch == moving.pitch);
+  CHECK(off.evaluations == moving.evaluations);
+}
+
+TEST_CASE("Reference far history at Fn 0.2: its error is first order in the motion and falls as T_ref grows",
+          "[bem][level3]") {
+  // The prescribed heave-pitch motion of run() (8 x 2 per side, Δt 0.4 s, 24 s) with the steady
+  // stream in the body condition, whose old history moved with the hull is what the reference
+  // surface misses (the sources' offsets along it and normal to it are kept to first order, the
+  // current points' offsets for φ only).
+  constexpr double dt = 0.4, speed = 6.264;
+  constexpr int steps = 60;
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto change = [&](double scale, double t_ref, bool steady) {
+    const Run direct = run(speed, inf, steps, dt, inf, 3, inf, scale, steady);
+    const Run ref = run(speed, inf, steps, dt, inf, 3, t_ref, scale, steady);
+    CHECK(ref.evaluations < direct.evaluations);
+    return std::max(std::fabs(first_harmonic(ref.heave, dt) / first_harmonic(direct.heave, dt) - 1.0),
+                    std::fabs(first_harmonic(ref.pitch, dt) / first_harmonic(direct.pitch, dt) - 1.0));
+  };
+  const double e4 = change(1.0, 4.0, true), e8 = change(1.0, 8.0, true), e12 = change(1.0, 12.0, true);
+  const double e4_small = change(0.1, 4.0, true), e4_unsteady = change(1.0, 4.0, false);
+  INFO("largest change of the heave and pitch first harmonics: T_ref 4, 8, 12 s: " << e4 << ", " << e8 << ", " << e12
+       << "; T_ref 4 s at a tenth of the motion " << e4_small << ", without the steady stream " << e4_unsteady);
+  // Measured (2026-12-22): 0.0192, 0.0109, 0.0036; 0.0024; 0.0011.
+  CHECK(e12 < e8);
+  CHECK(e8 < e4);
+  CHECK(e12 <= 0.005);
+  CHECK(e4_small <= 0.15 * e4);  // first order: a tenth of the motion, a tenth of the error
+  CHECK(e4_unsteady <= 0.005);
+}
+
+TEST_CASE("Reference far history: a lag below one step or NaN, or no reference surface, is refused, naming it",
+          "[bem][level3]") {
+  for (double lag : {0.1, std::nan("")}) {
+    bem::BodyNonlinearOptions o = short_run();
+    o.reference_lag = lag;
+    CHECK_THROWS_WITH(bem::BodyNonlinearSolver(o), Catch::Contains("reference far-history lag T_ref") &&
+                                                       Catch::Contains("at least one step"));
+  }
+  bem::BodyNonlinearOptions o = short_run();
+  o.reference_lag = 0.4;
+  bem::BodyNonlinearSolver solver(o);
+  solver.set_surface(geometry::panelise_wetted(geometry::WigleyHull(), {6, 2}));
+  CHECK_THROWS_WITH(solver.step(Eigen::VectorXd::Ones(solver.panels().size())),
+                    Catch::Contains("without a reference surface"));
+}
+
+TEST_CASE("carry_weights: the weights of carry_to_points' fits, summing to 1, reproducing linear fields", "[bem][level3]") {
+  const geometry::WigleyHull hull;
+  const bem::BemPanels from = bem::prepare_panels(geometry::panelise_wetted(hull, {12, 4}));
+  Pose pose;
+  pose.rotation = Eigen::AngleAxisd(0.02, Vec3::UnitY()).toRotationMatrix();
+  pose.translation = Vec3(0.0, 0.0, 0.3);
+  const bem::BemPanels to = bem::prepare_panels(geometry::panelise_below(hull, geometry::calm_water(), pose, {11, 4}));
+  Eigen::MatrixXd values = Eigen::MatrixXd::Random(from.size(), 3);
+  values.col(2) = from.collocation * Vec3(0.3, -0.2, 0.7) + Eigen::VectorXd::Constant(from.size(), 2.0);  // linear
+  const Eigen::MatrixXd carried = bem::carry_to_points(from.collocation, from.normals, values, to.collocation, to.normals);
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> w =
+      bem::carry_weights(from.collocation, from.normals, to.collocation, to.normals);
+  const Eigen::MatrixXd applied = w * values;
+  CHECK((applied - carried).cwiseAbs().maxCoeff() <= 1e-12 * values.cwiseAbs().maxCoeff());
+  const Eigen::VectorXd sums = w * Eigen::VectorXd::Ones(from.size());
+  CHECK((sums.array() - 1.0).abs().maxCoeff() <= 1e-12);
+  // A linear field is reproduced in each target's tangent plane: the error is its slope along the
+  // normal times the target's offset from the source surface (the hull heaved 0.3 m, pitched 0.02 rad).
+  const Eigen::VectorXd exact = to.collocation * Vec3(0.3, -0.2, 0.7) + Eigen::VectorXd::Constant(to.size(), 2.0);
+  CHECK((applied.col(2) - exact).cwiseAbs().maxCoeff() <= 0.8 * (0.3 + 0.02 * 50.0));
 }

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <seakeep/bem/body_nonlinear_solver.hpp>
@@ -122,6 +123,7 @@ int level3_mismatches(const bem::BodyNonlinearOptions& options, int save_at) {
     meshes.push_back(geometry::panelise_below(hull, geometry::calm_water(), Pose::from_displacements(xi), {6, 3}));
   }
   bem::BodyNonlinearSolver original(options);
+  original.set_reference_surface(geometry::panelise_wetted(hull, {6, 3}));  // used when reference_lag is set
   std::mt19937 gen(7);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::vector<Eigen::VectorXd> vn;
@@ -140,6 +142,7 @@ int level3_mismatches(const bem::BodyNonlinearOptions& options, int save_at) {
     reference.push_back(original.step(v));
   }
   bem::BodyNonlinearSolver restored(options);
+  restored.set_reference_surface(geometry::panelise_wetted(hull, {6, 3}));
   StateReader r(state, "test");
   restored.restore_state(r);
   CHECK(r.at_end());
@@ -170,6 +173,10 @@ TEST_CASE("BodyNonlinearSolver checkpoint: restored at a step, it continues bit 
   o.far_history_lag = 1.2;  // the far-history coarsening: blocks of 3 from step 4 on
   o.far_history_stride = 3;
   CHECK(level3_mismatches(o, 9) == 0);
+  o.reference_lag = 0.8;  // the reference far history: lumped strengths saved, its coefficients rebuilt on use
+  CHECK(level3_mismatches(o, 6) == 0);
+  o.far_history_lag = std::numeric_limits<double>::infinity();
+  CHECK(level3_mismatches(o, 3) == 0);
 }
 
 TEST_CASE("BodyNonlinearSolver checkpoint: a state of other options is refused, naming the option", "[bem][checkpoint][level3]") {
@@ -198,6 +205,12 @@ TEST_CASE("BodyNonlinearSolver checkpoint: a state of other options is refused, 
   bem::BodyNonlinearSolver other_stride(coarsened);
   StateReader r5(w.bytes(), "test");
   CHECK_THROWS_WITH(other_stride.restore_state(r5), Catch::Contains("far-history stride"));
+  bem::BodyNonlinearOptions referenced = o;
+  referenced.reference_lag = 1.2;
+  bem::BodyNonlinearSolver other_reference(referenced);
+  other_reference.set_reference_surface(geometry::panelise_wetted(geometry::WigleyHull(), {6, 3}));
+  StateReader r6(w.bytes(), "test");
+  CHECK_THROWS_WITH(other_reference.restore_state(r6), Catch::Contains("reference far-history lag"));
   bem::BodyNonlinearOptions longer = o;
   longer.steps = 11;
   bem::BodyNonlinearSolver other_length(longer);

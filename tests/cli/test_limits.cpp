@@ -118,6 +118,11 @@ TEST_CASE("limits: a level-3 run whose past-surface history would not fit is ref
   CHECK(estimate.per_step < 1464 * sizeof(double) * 12 / 10);  // the rest is small beside them
   CHECK(estimate.history == 31 * estimate.per_step);
   CHECK(estimate.matrices == 2 * 4 * 72 * 72 * sizeof(double));  // 324 KiB
+  // With the reference far history (nonlinear.reference_lag): one lag's coefficients a step, 4 × 72 × 96
+  // doubles, and the 96 lumped strengths.
+  const cli::Level3Memory referenced = cli::level3_memory(72, 24, 30, true);
+  CHECK(referenced.per_step >= estimate.per_step + (4 * 72 * 96 + 96) * sizeof(double));
+  CHECK(referenced.per_step < estimate.per_step + (4 * 72 * 96 + 96) * sizeof(double) + 64);
   const std::size_t budget = 644 * 1024;                           // --memory-limit 644K
   CHECK(estimate.total() > budget);
   const fs::path refused = scratch("level3_refused"), offered = scratch("level3_offered"), generous = scratch("level3_generous");

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The [nonlinear] keys of a case (docs/case-file.md) reach the level-3 model through `seakeep run`:
 // a memory length as long as the record gives the direct run byte for byte and one of a single step
-// another; so do the far-history coarsening beyond the record and from 1.5 s on, and the carry's
+// another; so do the far-history coarsening beyond the record and from 1.5 s on, the far history on
+// the mean wetted surface beyond the record and from 2 s on, and the carry's
 // neighbour count at its default and at 12 (summary.json echoes all three); the dry-point rule
 // `continued` gives another run than the paper's φ = 0 where body points were dry (a steep wave,
 // kA 0.12, on 8 × 3 panels per side, 16 steps of 0.5 s).
@@ -55,6 +56,12 @@ TEST_CASE("case file [nonlinear]: memory length, far-history coarsening and dry-
   CHECK(whole.find("\"memory_length\": 8,") != std::string::npos);
   CHECK(whole.find("\"far_history_lag\": null,") != std::string::npos);
   CHECK(whole.find("\"carry_neighbours\": 6,") != std::string::npos);
+  CHECK(whole.find("\"reference_lag\": null,") != std::string::npos);
+  // The far history on the mean wetted surface: beyond the record the run as it is; from 2 s on another.
+  std::string referenced;
+  CHECK(level3_series("reference_off", "--set nonlinear.reference_lag=8") == direct);
+  CHECK(level3_series("reference_on", "--set nonlinear.reference_lag=2", &referenced) != direct);
+  CHECK(referenced.find("\"reference_lag\": 2,") != std::string::npos);
   // The carry's neighbour count: the default given explicitly is the default run, another count another.
   std::string wide;
   CHECK(level3_series("carry6", "--set nonlinear.carry_neighbours=6") == direct);

@@ -112,6 +112,17 @@ TEST_CASE("[nonlinear]: the memory length and the dry-point rule of levels 3-4, 
              Catch::Contains("case.toml:17: unknown key 'nonlinear.memory_lenght'") && Catch::Contains("memory_length"));
 }
 
+TEST_CASE("[nonlinear]: the reference far history's lag, checked", "[io]") {
+  CHECK_FALSE(io::parse_case(wigley_case, "case.toml").reference_lag.has_value());  // off
+  CHECK(*io::parse_case(std::string(wigley_case) + "[nonlinear]\nreference_lag = 8.0\n", "case.toml").reference_lag == 8.0);
+  CHECK(*io::parse_case(wigley_case, "case.toml", {"nonlinear.reference_lag=0.05"}).reference_lag == 0.05);  // one dt
+  for (const char* bad : {"0.04", "0", "-2.5"}) {
+    CHECK_THAT(error_of(wigley_case, {std::string("nonlinear.reference_lag=") + bad}),
+               Catch::Contains(std::string("nonlinear.reference_lag = ") + bad +
+                               " s is shorter than one step (time.dt = 0.05 s)"));
+  }
+}
+
 TEST_CASE("[nonlinear]: the far-history coarsening's lag and stride, checked", "[io]") {
   const io::Case plain = io::parse_case(wigley_case, "case.toml");
   CHECK_FALSE(plain.far_history_lag.has_value());  // off: the direct sums

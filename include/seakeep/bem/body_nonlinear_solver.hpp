@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 
 #include <seakeep/bem/rankine_system.hpp>
 #include <seakeep/bem/transient_solver.hpp>
@@ -78,6 +79,20 @@ struct BodyNonlinearOptions {
   /// Must be ≥ 3 Δt; the stride odd (the middle step exists), 1 … 99.
   double far_history_lag = std::numeric_limits<double>::infinity();
   int far_history_stride = 3;  ///< steps per block beyond T_far (odd, 1 … 99)
+  /// Far history on the reference surface (an approximation, issue 6 "Cost"; the level-1
+  /// linearisation applied to the old history only): past surfaces at lags beyond T_ref =
+  /// reference_lag [s] enter the memory sums with their sources moved to the reference (mean wetted)
+  /// surface of set_reference_surface() — each past panel's strength spread over the reference panels
+  /// by the transpose of carry_to_points' fit (carry_weights: total and tangential first moment kept),
+  /// each waterline segment's put on the nearest reference segment — and the sums evaluated at the
+  /// reference collocation points with coefficients that depend on the lag alone, computed once per
+  /// lag and kept (4 N̄ K̄ doubles a lag: Gf_t and its gradient), then carried to the current points by
+  /// carry_to_points with the first-order correction ∇φ·(x − x̄) for the points' offset from the
+  /// reference surface. Lags up to T_ref keep the exact past surfaces. The cost of the old history
+  /// becomes one matrix–vector product per lag instead of N_M K_m kernels. On an unmoved hull (every
+  /// wetted surface the reference one) it gives the direct sums to rounding. +∞ (default): off. Must be ≥ Δt.
+  /// The far-history coarsening and T_mem apply to the reference terms as to the direct ones.
+  double reference_lag = std::numeric_limits<double>::infinity();
 };
 
 /// The past steps m of the memory sums at step M and the factor on each one's stored strength
@@ -109,6 +124,9 @@ struct PastSurface {
   Eigen::VectorXd radius;  ///< the largest distance from the centroid to a corner
   Index panels = 0;  ///< the first `panels` points are panels, the rest waterline segments
   double time = 0.0; ///< τ_m [s]
+  /// With the reference far history (BodyNonlinearOptions::reference_lag): the strengths lumped onto
+  /// the reference surface's source points (empty when off).
+  Eigen::VectorXd reference_strength;
 };
 
 /// Level-3 solver: call set_surface() with the step's wetted mesh, then step() with its body
@@ -123,6 +141,11 @@ class BodyNonlinearSolver {
   /// the body): assembles and factorises its Rankine system. The impulsive operators below then
   /// act on this mesh.
   void set_surface(const geometry::PanelMesh& wetted);
+
+  /// The reference surface of the far history (BodyNonlinearOptions::reference_lag): the mean
+  /// wetted mesh (ship frame, below z = 0). Required before the first step() when reference_lag is
+  /// finite (ParameterError otherwise); ignored when it is not.
+  void set_reference_surface(const geometry::PanelMesh& reference);
 
   /// Advances to t_M (M = steps_taken()) with the body condition v_n = ∂φ/∂n on the current panels
   /// (n out of the body): A σ^M = v_n − Σ_{m<M} Σ_j C_n σ^m_j (eq. 19, the memory sum over the past
@@ -170,6 +193,21 @@ class BodyNonlinearSolver {
   RankineSystem rankine_;
   bool surface_set_ = false;
   std::vector<PastSurface> past_;
+  /// The reference far history: the reference surface's panels and source points (as a PastSurface,
+  /// strengths unused), and the coefficients per lag (index: lag in steps; empty until needed):
+  /// 4 N̄ × K̄, rows Gf_t, ∂/∂x, ∂/∂y, ∂/∂z of Gf_t at the reference collocation points.
+  BemPanels reference_;
+  PastSurface reference_sources_;
+  std::vector<Eigen::MatrixXd> reference_cache_;
+  std::size_t reference_bytes_ = 0;  ///< held by reference_cache_ (not saved: rebuilt on use)
+  /// Per lag: 1 once its coefficients' kernels are in evaluations_ (saved, so that a restored solver
+  /// rebuilding them counts them once).
+  std::vector<char> reference_counted_;
+  /// The memory sums of the reference terms at the current points (adds to the three vectors).
+  void add_reference_history(const std::vector<std::pair<int, double>>& terms, int M, Eigen::VectorXd& memory_n,
+                             Eigen::VectorXd& memory_phi, Eigen::VectorXd& memory_x);
+  /// The reference coefficients at `lag` steps (computed on first use).
+  const Eigen::MatrixXd& reference_coefficients(int lag);
   Eigen::VectorXd convolution_;
   std::size_t bytes_ = 0;
   std::size_t evaluations_ = 0;
@@ -200,5 +238,13 @@ inline constexpr std::size_t max_carry_neighbours = 32;
 Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_normals, const Eigen::MatrixXd& values,
                                 const Points& to_points, const Points& to_normals, int neighbours = 6,
                                 double min_spread = 0.1);
+
+/// The weights of carry_to_points' fits: carry_to_points(values) = W · values for any values (W is
+/// N_to × N_from, one row per target with its neighbours' weights, summing to 1). Its transpose
+/// spreads quantities at the `to` points over the `from` points, keeping their total and their first
+/// moment in each `to` point's tangent plane (the reference far history lumps past sources with it).
+Eigen::SparseMatrix<double, Eigen::RowMajor> carry_weights(const Points& from_points, const Points& from_normals,
+                                                           const Points& to_points, const Points& to_normals,
+                                                           int neighbours = 6, double min_spread = 0.1);
 
 }  // namespace seakeep::bem

@@ -72,6 +72,9 @@ struct BodyNonlinearModelOptions {
   /// (bem::BodyNonlinearOptions::far_history_lag and far_history_stride; +∞: off, the direct sums).
   double far_history_lag = std::numeric_limits<double>::infinity();
   int far_history_stride = 3;  ///< odd, 1 … 99
+  /// Far history on the mean wetted surface beyond T_ref [s] (bem::BodyNonlinearOptions::reference_lag;
+  /// +∞: off, every past surface where it was).
+  double reference_lag = std::numeric_limits<double>::infinity();
   /// true (default): the earlier steps' Rankine part of φ evaluated exactly at the body-fixed points,
   /// only the convolution part interpolated; false: all of φ interpolated (carry_to_points).
   bool exact_rankine_carry = true;

@@ -80,6 +80,7 @@ struct Case {
   std::optional<double> memory_length;  ///< T_mem [s] of the memory sums (absent: the whole history)
   std::optional<double> far_history_lag;  ///< T_far [s] of the far-history coarsening (absent: off)
   int far_history_stride = 3;           ///< steps per far-history block (odd, 1 … 99)
+  std::optional<double> reference_lag;  ///< T_ref [s] of the far history on the mean surface (absent: off)
   int carry_neighbours = 6;             ///< neighbours of the fit that carries φ between steps (3 … 32)
   std::string dry_points = "zero";      ///< "zero" (the paper's φ = 0) or "continued"
 };

@@ -96,6 +96,9 @@ struct SimulationSetup {
   /// far_history_stride; an approximation; +∞, the default: off).
   double far_history_lag = std::numeric_limits<double>::infinity();
   int far_history_stride = 3;  ///< steps per block beyond far_history_lag (odd, 1 … 99)
+  /// Levels 3–4: the far history beyond this lag on the mean wetted surface
+  /// (bem::BodyNonlinearOptions::reference_lag) [s]; +∞: off.
+  double reference_lag = std::numeric_limits<double>::infinity();
   /// Levels 3–4: least number of neighbours of the local linear fit that carries φ to the body-fixed
   /// points of the next step (forces::BodyNonlinearModelOptions::carry_neighbours; 3 … 32, default 6).
   int carry_neighbours = 6;
