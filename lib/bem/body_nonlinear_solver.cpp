@@ -692,21 +692,31 @@ void fit_target(const Points& from_points, const Points& from_normals, const Vec
   fit.linear = k >= 3 && fit.ldlt.info() == Eigen::Success && smallest > 1e-10 * scale;
 }
 
-}  // namespace
-
-Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_normals, const Eigen::MatrixXd& values,
-                                const Points& to_points, const Points& to_normals, int neighbours, double min_spread) {
-  check_carry(from_points, from_normals, values.rows(), to_points, to_normals, neighbours, min_spread);
+/// Checks the arguments, then calls use(i, target point, fit) for every target in order.
+template <class Use>
+void for_each_fit(const Points& from_points, const Points& from_normals, Index values, const Points& to_points,
+                  const Points& to_normals, int neighbours, double min_spread, Use&& use) {
+  check_carry(from_points, from_normals, values, to_points, to_normals, neighbours, min_spread);
   const double coincident2 = coincident_distance2(from_points);
-  Eigen::MatrixXd out(to_points.rows(), values.cols());
   CarryFit fit;
   fit.near.reserve(static_cast<std::size_t>(from_points.rows()));
   for (Index i = 0; i < to_points.rows(); ++i) {
     const Vec3 c = to_points.row(i).transpose();
     fit_target(from_points, from_normals, c, to_normals.row(i).transpose(), neighbours, min_spread, coincident2, fit);
+    use(i, c, fit);
+  }
+}
+
+}  // namespace
+
+Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_normals, const Eigen::MatrixXd& values,
+                                const Points& to_points, const Points& to_normals, int neighbours, double min_spread) {
+  Eigen::MatrixXd out(to_points.rows(), values.cols());
+  for_each_fit(from_points, from_normals, values.rows(), to_points, to_normals, neighbours, min_spread,
+               [&](Index i, const Vec3& c, const CarryFit& fit) {
     if (fit.coincident) {
       out.row(i) = values.row(fit.near.front().second);
-      continue;
+      return;
     }
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(3, values.cols());
     Eigen::RowVectorXd idw = Eigen::RowVectorXd::Zero(values.cols());
@@ -721,24 +731,19 @@ Eigen::MatrixXd carry_to_points(const Points& from_points, const Points& from_no
     } else {
       out.row(i) = idw / fit.normal_matrix(0, 0);  // collinear neighbours: inverse-distance weighting
     }
-  }
+  });
   return out;
 }
 
 Eigen::SparseMatrix<double, Eigen::RowMajor> carry_weights(const Points& from_points, const Points& from_normals,
                                                            const Points& to_points, const Points& to_normals,
                                                            int neighbours, double min_spread) {
-  check_carry(from_points, from_normals, from_points.rows(), to_points, to_normals, neighbours, min_spread);
-  const double coincident2 = coincident_distance2(from_points);
   std::vector<Eigen::Triplet<double>> entries;
-  CarryFit fit;
-  fit.near.reserve(static_cast<std::size_t>(from_points.rows()));
-  for (Index i = 0; i < to_points.rows(); ++i) {
-    const Vec3 c = to_points.row(i).transpose();
-    fit_target(from_points, from_normals, c, to_normals.row(i).transpose(), neighbours, min_spread, coincident2, fit);
+  for_each_fit(from_points, from_normals, from_points.rows(), to_points, to_normals, neighbours, min_spread,
+               [&](Index i, const Vec3& c, const CarryFit& fit) {
     if (fit.coincident) {
       entries.emplace_back(i, fit.near.front().second, 1.0);
-      continue;
+      return;
     }
     // The fit's value at the target is e0ᵀ M⁻¹ Σ_a w_a b_a v_a, so neighbour a's weight is w_a b_aᵀ M⁻¹ e0.
     const Eigen::Vector3d m0 = fit.linear ? Eigen::Vector3d(fit.ldlt.solve(Eigen::Vector3d::UnitX())) : Eigen::Vector3d::Zero();
@@ -747,7 +752,7 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> carry_weights(const Points& from_po
       const double alpha = fit.linear ? weight * fit.basis(from_points, c, a).dot(m0) : weight / fit.normal_matrix(0, 0);
       entries.emplace_back(i, fit.near[a].second, alpha);
     }
-  }
+  });
   Eigen::SparseMatrix<double, Eigen::RowMajor> w(to_points.rows(), from_points.rows());
   w.setFromTriplets(entries.begin(), entries.end());
   return w;
