@@ -173,6 +173,7 @@ void BodyNonlinearSolver::set_reference_surface(const geometry::PanelMesh& refer
   reference_ = prepare_panels(reference);
   reference_sources_ = make_past_surface(reference_, options_, Eigen::VectorXd::Zero(reference_.size()), 0.0, 0.0);
   reference_cache_.assign(static_cast<std::size_t>(options_.steps) + 1, Eigen::MatrixXd());
+  reference_counted_.assign(reference_cache_.size(), 0);
 }
 
 void BodyNonlinearSolver::set_surface(const geometry::PanelMesh& wetted) {
@@ -350,7 +351,7 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   if (bytes_ + reference_bytes_ > options_.memory_budget_bytes) {
     // A memory-budget refusal (exit status 9, docs/robustness.md), as the estimate before the run gives.
     throw ResourceError(fmt::format("level 3: the past surfaces take {:.1f} MiB, over the budget of {:.1f} MiB at step {}",
-                                    static_cast<double>(bytes_) / 1048576.0,
+                                    static_cast<double>(bytes_ + reference_bytes_) / 1048576.0,
                                     static_cast<double>(options_.memory_budget_bytes) / 1048576.0, M));
   }
   past_.push_back(std::move(past));
@@ -409,7 +410,6 @@ const Eigen::MatrixXd& BodyNonlinearSolver::reference_coefficients(int lag) {
     }
   }
   // Counted once per lag: a lag rebuilt after restore_state() was counted before the save.
-  if (reference_counted_.size() != reference_cache_.size()) reference_counted_.resize(reference_cache_.size(), 0);
   if (reference_counted_[static_cast<std::size_t>(lag)] == 0) {
     evaluations_ += static_cast<std::size_t>(nr * kr) + extra;
     reference_counted_[static_cast<std::size_t>(lag)] = 1;
@@ -616,7 +616,7 @@ struct CarryFit {
   Vec3 t1, t2;
   Eigen::Matrix3d normal_matrix;
   Eigen::LDLT<Eigen::Matrix3d> ldlt;
-  /// Neighbour a's offset from the target in the fit's basis and its weight 1/d².
+  /// Neighbour a's offset from the target in the fit's basis (1, offset·t1, offset·t2).
   [[nodiscard]] Eigen::Vector3d basis(const Points& from_points, const Vec3& c, std::size_t a) const {
     const Vec3 d = from_points.row(near[a].second).transpose() - c;
     return {1.0, d.dot(t1), d.dot(t2)};
