@@ -4,7 +4,8 @@
 // the tabulated transient kernel at lag (M − m) Δt and horizontal offset shifted by U lag) timed on
 // its real arguments, then its parts one at a time on the same arguments:
 //   loop      the solver's loop as it was (std::hypot, TransientKernelTable::evaluate: Gf, Gf_t,
-//             ∂Gf_t/∂R, ∂Gf_t/∂Z) and as it is now (evaluate_memory: no Gf, no hypot);
+//             ∂Gf_t/∂R, ∂Gf_t/∂Z), with evaluate_memory (no Gf, no hypot), and as it is now
+//             (evaluate_memory_batch over each past surface: the same values);
 //   geometry  the loop with the kernel replaced by a constant (offsets, hypot, the sums);
 //   kernel    TransientKernelTable::kernel(μ, β) alone on the loop's (μ, β), split by region:
 //             near patch (β < 10), far patch algebraic only, far patch with the oscillatory part;
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
   Eigen::VectorXd strength = Eigen::VectorXd::LinSpaced(n, 0.5, 1.5);
 
   // The solver's loop for one step M = steps with every current point (one thread).
+  std::vector<double> rs(static_cast<std::size_t>(n)), zs(rs), gt(rs), gr(rs), gz(rs);
   const auto loop = [&](int variant) {
     double total = 0.0;
     for (Index i = 0; i < n; ++i) {
@@ -71,6 +73,24 @@ int main(int argc, char** argv) {
       for (int m = 0; m < steps; ++m) {
         const double lag = (steps - m) * dt;
         const double shift = speed * lag;
+        if (variant == 4) {  // the whole past surface through evaluate_memory_batch (as the solver now does)
+          for (Index k = 0; k < n; ++k) {
+            const double dx = p.x() - panels.collocation(k, 0) + shift, dy = p.y() - panels.collocation(k, 1);
+            rs[static_cast<std::size_t>(k)] = std::sqrt(dx * dx + dy * dy);
+            zs[static_cast<std::size_t>(k)] = p.z() + panels.collocation(k, 2);
+          }
+          table.evaluate_memory_batch(rs.data(), zs.data(), rs.size(), lag, g, gt.data(), gr.data(), gz.data());
+          for (Index k = 0; k < n; ++k) {
+            const auto kk = static_cast<std::size_t>(k);
+            const double dx = p.x() - panels.collocation(k, 0) + shift, dy = p.y() - panels.collocation(k, 1);
+            const double r = rs[kk], q = strength[k];
+            const double dr_dn = r > 0.0 ? (dx * ni.x() + dy * ni.y()) / r : 0.0;
+            sum_n += q * (gr[kk] * dr_dn + gz[kk] * ni.z());
+            sum_p += q * gt[kk];
+            if (r > 0.0) sum_x += q * gr[kk] * dx / r;
+          }
+          continue;
+        }
         for (Index k = 0; k < n; ++k) {
           const double dx = p.x() - panels.collocation(k, 0) + shift, dy = p.y() - panels.collocation(k, 1);
           const double z = p.z() + panels.collocation(k, 2);
@@ -82,7 +102,7 @@ int main(int argc, char** argv) {
             sum_n += q * (kern.dGft_dR * dr_dn + kern.dGft_dZ * ni.z());
             sum_p += q * kern.Gf_t;
             if (r > 0.0) sum_x += q * kern.dGft_dR * dx / r;
-          } else if (variant == 1) {  // as it is now
+          } else if (variant == 1) {  // point by point with evaluate_memory
             const double r = std::sqrt(dx * dx + dy * dy);
             const green::TransientGreen kern = table.evaluate_memory(r, z, lag, g);
             const double dr_dn = r > 0.0 ? (dx * ni.x() + dy * ni.y()) / r : 0.0;
@@ -129,11 +149,25 @@ int main(int argc, char** argv) {
   std::printf("old/new ratio: median of 7 interleaved pairs %.3f (min %.3f, max %.3f); %s\n", median(ratios),
               *std::min_element(ratios.begin(), ratios.end()), *std::max_element(ratios.begin(), ratios.end()),
               table.uses_avx2() ? "AVX2 near patches" : "SSE2 only");
+  // evaluate_memory point by point against evaluate_memory_batch, 7 interleaved pairs.
+  double batched = 0.0;
+  std::vector<double> batch_ratios, batch_times;
+  for (int r = 0; r < 7; ++r) {
+    const double one = best_of(1, [&] { now = loop(1); });
+    batch_times.push_back(best_of(1, [&] { batched = loop(4); }));
+    batch_ratios.push_back(one / batch_times.back());
+  }
+  std::printf("evaluate_memory/evaluate_memory_batch ratio: median of 7 interleaved pairs %.3f (min %.3f, max %.3f); "
+              "sums %s\n",
+              median(batch_ratios), *std::min_element(batch_ratios.begin(), batch_ratios.end()),
+              *std::max_element(batch_ratios.begin(), batch_ratios.end()),
+              batched == now ? "bit-identical" : "DIFFER");
+  std::printf("loop through evaluate_memory_batch        %7.1f ns/eval\n", 1e9 * median(batch_times) / evals);
   const double t_geo = best_of(3, [&] { loop(2); });
   const double t_sqrt = best_of(3, [&] { loop(3); });
   std::printf("loop as it was (hypot, evaluate)          %7.1f ns/eval\n", 1e9 * t_old / evals);
   std::printf("loop with sqrt for hypot (evaluate)       %7.1f ns/eval\n", 1e9 * t_sqrt / evals);
-  std::printf("loop as it is now (sqrt, evaluate_memory) %7.1f ns/eval  ratio of medians %.3f, sums differ by %.2e (rel)\n",
+  std::printf("loop with evaluate_memory (sqrt)          %7.1f ns/eval  ratio of medians %.3f, sums differ by %.2e (rel)\n",
               1e9 * t_new / evals, t_old / t_new, std::fabs(now - ref) / std::fabs(ref));
   std::printf("loop without a kernel (geometry, sums)    %7.1f ns/eval\n", 1e9 * t_geo / evals);
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <vector>
 
 #include <seakeep/core/error.hpp>
 #include <seakeep/core/state_archive.hpp>
@@ -233,69 +234,93 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   const bool adaptive = options_.near_adaptive;
   const double resolution = options_.near_resolution;
   std::size_t extra = 0;
+  Index widest = 0;  // the most source points of one past surface (the batch buffers' size)
+  for (const auto& [m, factor] : terms) widest = std::max(widest, past_[static_cast<std::size_t>(m)].points.rows());
   if (M > 0) {
-#pragma omp parallel for schedule(dynamic, 4) reduction(+ : extra)
-    for (Index i = 0; i < n; ++i) {
-      const Vec3 p = panels_.collocation.row(i).transpose();
-      const Vec3 ni = panels_.normals.row(i).transpose();
-      double sum_n = 0.0, sum_p = 0.0, sum_x = 0.0;
-      for (Index t = 0; t < term_count; ++t) {
-        const int m = terms[static_cast<std::size_t>(t)].first;
-        const double factor = terms[static_cast<std::size_t>(t)].second;
-        const PastSurface& s = past_[static_cast<std::size_t>(m)];
-        const double lag = (M - m) * dt;
-        const double shift = speed * lag;
-        const Index k_count = s.points.rows();
-        const auto kernel = [&](double r, double z) {
-          return table != nullptr ? table->evaluate_memory(r, z, lag, g) : green::transient_green(r, z, lag, g);
-        };
-        for (Index k = 0; k < k_count; ++k) {
-          const double dx = p.x() - s.points(k, 0) + shift, dy = p.y() - s.points(k, 1);
-          const double z = p.z() + s.points(k, 2);
-          if (adaptive && k < s.panels && dx * dx + dy * dy + z * z < s.near_distance2[k] &&
-              needs_adaptive(options_, s, k, p, shift)) {
-            // A near pair: the kernel integrated over the past panel, not taken at its centroid.
-            double pn = 0.0, pp = 0.0, px = 0.0;
-            extra += detail::adaptive_panel_rule(s.corners[static_cast<std::size_t>(k)], p, shift, resolution,
-                                         [&](const Vec3& c, double w) {
-                                           const double ex = p.x() - c.x() + shift, ey = p.y() - c.y();
-                                           const double rr = std::hypot(ex, ey);
-                                           const green::TransientGreen kk = kernel(rr, p.z() + c.z());
-                                           const double dr = rr > 0.0 ? (ex * ni.x() + ey * ni.y()) / rr : 0.0;
-                                           pn += w * (kk.dGft_dR * dr + kk.dGft_dZ * ni.z());
-                                           pp += w * kk.Gf_t;
-                                           if (moving && rr > 0.0) px += w * kk.dGft_dR * ex / rr;
-                                         });
-            const double d = factor * s.density[k];
-            sum_n += d * pn;
-            sum_p += d * pp;
-            sum_x += d * px;
-            continue;
-          }
-          // Table: √(dx² + dy²), not std::hypot (no overflow at ship scales; hypot costs ~5 ns a
-          // call), and the table's memory evaluation (no Gf, unused here; AVX2 where the CPU has it):
-          // benchmarks/bem/bench_level3_kernel. Exact kernel: std::hypot as level 1 takes it, so
-          // that the two agree to rounding (the power series near β = 8 magnifies an ulp of r by
-          // e^{β²/4} ≈ 10⁷: tests/bem/test_body_nonlinear_solver.cpp).
-          double r;
-          green::TransientGreen kern;
-          if (table != nullptr) {
-            r = std::sqrt(dx * dx + dy * dy);
-            kern = table->evaluate_memory(r, z, lag, g);
-          } else {
-            r = std::hypot(dx, dy);
-            kern = green::transient_green(r, z, lag, g);
-          }
-          const double q = factor * s.strength[k];
-          const double dr_dn = r > 0.0 ? (dx * ni.x() + dy * ni.y()) / r : 0.0;
-          sum_n += q * (kern.dGft_dR * dr_dn + kern.dGft_dZ * ni.z());
-          sum_p += q * kern.Gf_t;
-          if (moving && r > 0.0) sum_x += q * kern.dGft_dR * dx / r;
-        }
+#pragma omp parallel reduction(+ : extra)
+    {
+      // Per thread: one past surface's horizontal distances and depths, and the table's Gf_t,
+      // ∂Gf_t/∂R, ∂Gf_t/∂Z there (TransientKernelTable::evaluate_memory_batch).
+      std::vector<double> rs, zs, gt, gr, gz;
+      if (table != nullptr) {
+        for (auto* v : {&rs, &zs, &gt, &gr, &gz}) v->resize(static_cast<std::size_t>(widest));
       }
-      memory_n[i] = sum_n;
-      memory_phi[i] = sum_p;
-      if (moving) memory_x[i] = sum_x;
+#pragma omp for schedule(dynamic, 4)
+      for (Index i = 0; i < n; ++i) {
+        const Vec3 p = panels_.collocation.row(i).transpose();
+        const Vec3 ni = panels_.normals.row(i).transpose();
+        double sum_n = 0.0, sum_p = 0.0, sum_x = 0.0;
+        for (Index t = 0; t < term_count; ++t) {
+          const int m = terms[static_cast<std::size_t>(t)].first;
+          const double factor = terms[static_cast<std::size_t>(t)].second;
+          const PastSurface& s = past_[static_cast<std::size_t>(m)];
+          const double lag = (M - m) * dt;
+          const double shift = speed * lag;
+          const Index k_count = s.points.rows();
+          const auto kernel = [&](double r, double z) {
+            return table != nullptr ? table->evaluate_memory(r, z, lag, g) : green::transient_green(r, z, lag, g);
+          };
+          if (table != nullptr) {
+            // Table: √(dx² + dy²), not std::hypot (no overflow at ship scales; hypot costs ~5 ns a
+            // call), and the table's memory evaluation of the whole surface at once (no Gf, unused
+            // here; AVX2 where the CPU has it; bit for bit evaluate_memory's values):
+            // benchmarks/bem/bench_level3_kernel. Exact kernel (below): std::hypot as level 1 takes it,
+            // so that the two agree to rounding (the power series near β = 8 magnifies an ulp of r by
+            // e^{β²/4} ≈ 10⁷: tests/bem/test_body_nonlinear_solver.cpp).
+            for (Index k = 0; k < k_count; ++k) {
+              const double dx = p.x() - s.points(k, 0) + shift, dy = p.y() - s.points(k, 1);
+              rs[static_cast<std::size_t>(k)] = std::sqrt(dx * dx + dy * dy);
+              zs[static_cast<std::size_t>(k)] = p.z() + s.points(k, 2);
+            }
+            table->evaluate_memory_batch(rs.data(), zs.data(), static_cast<std::size_t>(k_count), lag, g, gt.data(),
+                                         gr.data(), gz.data());
+          }
+          for (Index k = 0; k < k_count; ++k) {
+            const double dx = p.x() - s.points(k, 0) + shift, dy = p.y() - s.points(k, 1);
+            const double z = p.z() + s.points(k, 2);
+            if (adaptive && k < s.panels && dx * dx + dy * dy + z * z < s.near_distance2[k] &&
+                needs_adaptive(options_, s, k, p, shift)) {
+              // A near pair: the kernel integrated over the past panel, not taken at its centroid.
+              double pn = 0.0, pp = 0.0, px = 0.0;
+              extra += detail::adaptive_panel_rule(s.corners[static_cast<std::size_t>(k)], p, shift, resolution,
+                                           [&](const Vec3& c, double w) {
+                                             const double ex = p.x() - c.x() + shift, ey = p.y() - c.y();
+                                             const double rr = std::hypot(ex, ey);
+                                             const green::TransientGreen kk = kernel(rr, p.z() + c.z());
+                                             const double dr = rr > 0.0 ? (ex * ni.x() + ey * ni.y()) / rr : 0.0;
+                                             pn += w * (kk.dGft_dR * dr + kk.dGft_dZ * ni.z());
+                                             pp += w * kk.Gf_t;
+                                             if (moving && rr > 0.0) px += w * kk.dGft_dR * ex / rr;
+                                           });
+              const double d = factor * s.density[k];
+              sum_n += d * pn;
+              sum_p += d * pp;
+              sum_x += d * px;
+              continue;
+            }
+            double r;
+            green::TransientGreen kern;
+            if (table != nullptr) {
+              const auto kk = static_cast<std::size_t>(k);
+              r = rs[kk];
+              kern.Gf_t = gt[kk];
+              kern.dGft_dR = gr[kk];
+              kern.dGft_dZ = gz[kk];
+            } else {
+              r = std::hypot(dx, dy);
+              kern = green::transient_green(r, z, lag, g);
+            }
+            const double q = factor * s.strength[k];
+            const double dr_dn = r > 0.0 ? (dx * ni.x() + dy * ni.y()) / r : 0.0;
+            sum_n += q * (kern.dGft_dR * dr_dn + kern.dGft_dZ * ni.z());
+            sum_p += q * kern.Gf_t;
+            if (moving && r > 0.0) sum_x += q * kern.dGft_dR * dx / r;
+          }
+        }
+        memory_n[i] = sum_n;
+        memory_phi[i] = sum_p;
+        if (moving) memory_x[i] = sum_x;
+      }
     }
   }
   evaluations_ += evaluations + extra;
@@ -586,17 +611,24 @@ Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eige
   SEAKEEP_VERIFY(sigma.size() == mesh.panel_count(), "rankine_potential_at: {} source strengths for {} panels",
                  sigma.size(), mesh.panel_count());
   constexpr double inv_4pi = 1.0 / (4.0 * pi);
+  // The panels' plane data once, not per point (green::RankinePanel: the same values).
+  std::vector<green::RankinePanel> panels;
+  panels.reserve(static_cast<std::size_t>(mesh.panel_count()));
+  for (Index j = 0; j < mesh.panel_count(); ++j) {
+    Vec3 corners[4];
+    const int k = mesh.corner_count(j);
+    for (int c = 0; c < k; ++c) corners[c] = mesh.corner(j, c);
+    panels.emplace_back(corners, k);
+  }
   Eigen::VectorXd out(points.rows());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < points.rows(); ++i) {
     const Vec3 p = points.row(i).transpose();
     double sum = 0.0;
-    Vec3 corners[4];
     for (Index j = 0; j < mesh.panel_count(); ++j) {
-      const int k = mesh.corner_count(j);
-      for (int c = 0; c < k; ++c) corners[c] = mesh.corner(j, c);
-      const double direct = green::rankine_panel(corners, k, p).potential;
-      const double image = green::rankine_panel_image(corners, k, p).potential;
+      const green::RankinePanel& panel = panels[static_cast<std::size_t>(j)];
+      const double direct = panel.influence(p).potential;
+      const double image = panel.image_influence(p).potential;
       sum += sigma[j] * (-inv_4pi * (direct - image));
     }
     out[i] = sum;

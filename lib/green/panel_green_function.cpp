@@ -16,12 +16,12 @@ void RankineImageGreenFunction::influence(const InfluenceBlock& block, Influence
   for (Index c = 0; c < block.source_count; ++c) {
     const Index j = block.source_begin + c;
     const SourcePanel& s = block.source(j);
+    const RankinePanel panel(s.corners.data(), s.corner_count);  // its plane data once per column
     for (Index r = 0; r < block.field_count; ++r) {
       const Index i = block.field_begin + r;
       const Vec3 p = block.field(i);
-      const RankineInfluence direct = InfluenceBlock::is_self(i, j) ? rankine_panel_self(s.corners.data(), s.corner_count)
-                                                                    : rankine_panel(s.corners.data(), s.corner_count, p);
-      const RankineInfluence image = rankine_panel_image(s.corners.data(), s.corner_count, p);
+      const RankineInfluence direct = InfluenceBlock::is_self(i, j) ? panel.self_influence() : panel.influence(p);
+      const RankineInfluence image = panel.image_influence(p);
       out.potential(r, c) = direct.potential - image.potential;
       const Vec3 g = direct.gradient - image.gradient;
       out.gradient_x(r, c) = g.x();

@@ -7,6 +7,10 @@
 #include <cmath>
 #include <functional>
 
+#if defined(SEAKEEP_TABLE_AVX2)
+#include <immintrin.h>
+#endif
+
 namespace seakeep::green {
 
 namespace {
@@ -244,6 +248,144 @@ TransientKernelTable::TransientKernelTable(double tolerance, double near_strip_w
     };
     build(0, 0);
   }
+}
+
+namespace {
+
+/// Points per pass of evaluate_memory_batch (its work arrays live on the stack).
+constexpr std::size_t batch_chunk = 64;
+
+/// The arguments of the near table at (R[k], Z[k], t), as TransientKernelTable::evaluate_impl forms
+/// them: 1/r0, μ = −Z/r0 clamped to [0, 1], s = min(1, |R|/r0), √(g/r0) and β = t √(g/r0). Only
+/// points with 0 < β < small_beta_max use them (the others take evaluate_memory), so the clamps
+/// may treat NaN and signed zeros differently from std::fmin/fmax there.
+void near_arguments(const double* R, const double* Z, std::size_t n, double t, double g, double* inv_r0, double* mu,
+                    double* s, double* sg, double* beta) noexcept {
+  for (std::size_t k = 0; k < n; ++k) {
+    const double r0 = std::sqrt(R[k] * R[k] + Z[k] * Z[k]);
+    const double inv = 1.0 / r0;
+    const double m = -Z[k] * inv;
+    inv_r0[k] = inv;
+    mu[k] = m > 0.0 ? (m < 1.0 ? m : 1.0) : 0.0;
+    const double sk = std::fabs(R[k]) * inv;
+    s[k] = sk < 1.0 ? sk : 1.0;
+    sg[k] = std::sqrt(g * inv);
+    beta[k] = t * sg[k];
+  }
+}
+
+#if defined(SEAKEEP_TABLE_AVX2)
+/// near_arguments four points at a time: the same IEEE operations per point (sqrt, division,
+/// multiplies and adds are correctly rounded in either form; target avx2 enables no FMA).
+__attribute__((target("avx2"))) void near_arguments_avx2(const double* R, const double* Z, std::size_t n, double t,
+                                                         double g, double* inv_r0, double* mu, double* s, double* sg,
+                                                         double* beta) noexcept {
+  const __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
+  const __m256d vg = _mm256_set1_pd(g), vt = _mm256_set1_pd(t);
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const __m256d r = _mm256_loadu_pd(R + k), z = _mm256_loadu_pd(Z + k);
+    const __m256d r0 = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(r, r), _mm256_mul_pd(z, z)));
+    const __m256d inv = _mm256_div_pd(one, r0);
+    // max(x, 0) then min(·, 1): maxpd/minpd return their second operand for a NaN.
+    const __m256d m = _mm256_min_pd(_mm256_max_pd(_mm256_mul_pd(_mm256_xor_pd(z, sign), inv), zero), one);
+    const __m256d sk = _mm256_min_pd(_mm256_mul_pd(_mm256_andnot_pd(sign, r), inv), one);
+    const __m256d root = _mm256_sqrt_pd(_mm256_mul_pd(vg, inv));
+    _mm256_storeu_pd(inv_r0 + k, inv);
+    _mm256_storeu_pd(mu + k, m);
+    _mm256_storeu_pd(s + k, sk);
+    _mm256_storeu_pd(sg + k, root);
+    _mm256_storeu_pd(beta + k, _mm256_mul_pd(vt, root));
+  }
+  near_arguments(R + k, Z + k, n - k, t, g, inv_r0 + k, mu + k, s + k, sg + k, beta + k);
+}
+#endif
+
+}  // namespace
+
+template <bool wide>
+void TransientKernelTable::batch_impl(const double* R, const double* Z, std::size_t count, double t, double g,
+                                      double* Gf_t, double* dGft_dR, double* dGft_dZ) const noexcept {
+  double inv_r0[batch_chunk], mu[batch_chunk], s[batch_chunk], sg[batch_chunk], beta[batch_chunk];
+  double x[batch_chunk], y[batch_chunk];
+  const double* patch[batch_chunk];
+  std::size_t near[batch_chunk];
+  for (std::size_t begin = 0; begin < count; begin += batch_chunk) {
+    const std::size_t n = std::min(batch_chunk, count - begin);
+    const double* r = R + begin;
+    const double* z = Z + begin;
+#if defined(SEAKEEP_TABLE_AVX2)
+    if constexpr (wide) {
+      near_arguments_avx2(r, z, n, t, g, inv_r0, mu, s, sg, beta);
+    } else {
+      near_arguments(r, z, n, t, g, inv_r0, mu, s, sg, beta);
+    }
+#else
+    near_arguments(r, z, n, t, g, inv_r0, mu, s, sg, beta);
+#endif
+    // The near points' patches and patch coordinates (kernel_impl's near branch); the rest as
+    // evaluate_memory takes them.
+    std::size_t nn = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (t > 0.0 && beta[k] > 0.0 && beta[k] < small_beta_max) {
+        const double m = mu[k];
+        const int cell = m >= 1.0 ? mu_cells - 1 : static_cast<int>(m * mu_cells);
+        const double lambda = 0.25 * beta[k] * beta[k];
+        const int strip = static_cast<int>(lambda * near_inv_width_);
+        const double* p = data_.data() + index_[static_cast<std::size_t>(strip * mu_cells + cell)];
+        patch[nn] = p + header;
+        x[nn] = (m - p[0]) * p[1];
+        y[nn] = (lambda - near_width_ * (strip + 0.5)) * (2.0 * near_inv_width_);
+        near[nn++] = k;
+      } else {
+        const TransientGreen o = evaluate_impl<false, wide>(r[k], z[k], t, g);
+        Gf_t[begin + k] = o.Gf_t;
+        dGft_dR[begin + k] = o.dGft_dR;
+        dGft_dZ[begin + k] = o.dGft_dZ;
+      }
+    }
+    for (std::size_t j = 0; j < nn; ++j) {
+      const std::size_t k = near[j];
+      double v[4];
+#if defined(SEAKEEP_TABLE_AVX2)
+      if constexpr (wide) {
+        detail::chebyshev_patch4_avx2<near_deg_mu, near_deg_lambda>(patch[j], x[j], y[j], v);
+      } else {
+        detail::chebyshev_patch<near_deg_mu, near_deg_lambda, 4>(patch[j], x[j], y[j], v);
+      }
+#else
+      detail::chebyshev_patch<near_deg_mu, near_deg_lambda, 4>(patch[j], x[j], y[j], v);
+#endif
+      // kernel_impl's F, F_R, F_Z and evaluate_impl's scaling, operation for operation.
+      const double b = beta[k];
+      const double F = b * v[1];
+      const double F_R = (s[k] * b) * v[2];
+      const double F_Z = b * v[3];
+      const double scale_t = 2.0 * sg[k] * inv_r0[k];
+      Gf_t[begin + k] = scale_t * F;
+      dGft_dR[begin + k] = scale_t * inv_r0[k] * F_R;
+      dGft_dZ[begin + k] = scale_t * inv_r0[k] * F_Z;
+    }
+  }
+}
+
+#if defined(SEAKEEP_TABLE_AVX2)
+void TransientKernelTable::batch_avx2(const double* R, const double* Z, std::size_t count, double t, double g,
+                                      double* Gf_t, double* dGft_dR, double* dGft_dZ) const noexcept {
+  batch_impl<true>(R, Z, count, t, g, Gf_t, dGft_dR, dGft_dZ);
+}
+#endif
+
+void TransientKernelTable::evaluate_memory_batch(const double* R, const double* Z, std::size_t count, double t,
+                                                 double g, double* Gf_t, double* dGft_dR,
+                                                 double* dGft_dZ) const noexcept {
+#if defined(SEAKEEP_TABLE_AVX2)
+  if (avx2_) {
+    batch_avx2(R, Z, count, t, g, Gf_t, dGft_dR, dGft_dZ);
+    return;
+  }
+#endif
+  batch_impl<false>(R, Z, count, t, g, Gf_t, dGft_dR, dGft_dZ);
 }
 
 }  // namespace seakeep::green

@@ -6,9 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -169,4 +171,42 @@ TEST_CASE("fast exp and sincos used by the table", "[green][transient][table]") 
     CHECK(std::fabs(seakeep::green::detail::fast_exp(x) / std::exp(x) - 1.0) <= 1e-14);
   }
   CHECK(seakeep::green::detail::fast_exp(-800.0) == 0.0);
+}
+
+TEST_CASE("transient table: the batch memory evaluation gives evaluate_memory bit for bit", "[green][transient][table]") {
+  // evaluate_memory_batch (the level-3 memory sums' inner loop) reorders evaluate_memory's work
+  // across points, not its operations per point: the same numbers, in the near table, the far table
+  // with and without its oscillatory part, at the waterline and deep, at R = Z = 0, for non-finite
+  // arguments and at t ≤ 0, in batches that are not multiples of the four-point width and that span
+  // more than one of its 64-point passes.
+  const TransientKernelTable& t = table();
+  std::vector<double> R, Z;
+  std::mt19937 gen(20261222);
+  std::uniform_real_distribution<double> horizontal(0.0, 200.0), depth(-13.0, 0.0);
+  for (int k = 0; k < 997; ++k) {
+    R.push_back(horizontal(gen));
+    Z.push_back(k % 7 == 0 ? -1e-4 * depth(gen) * depth(gen) : depth(gen));
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (const auto& [r, z] : std::vector<std::pair<double, double>>{
+           {0.0, 0.0}, {0.0, -0.5}, {3.0, 0.0}, {nan, -1.0}, {2.0, nan}, {inf, -1.0}, {1e-300, -1e-300}, {5.0, -0.0}}) {
+    R.insert(R.begin() + 3 * static_cast<long>(R.size() / 8), r);
+    Z.insert(Z.begin() + 3 * static_cast<long>(Z.size() / 8), z);
+  }
+  int compared = 0, differ = 0;
+  for (double lag : {-1.0, 0.0, 0.2, 1.0, 3.7, 9.0, 20.0, 41.3, 60.0, 200.0}) {
+    for (std::size_t count : {R.size(), std::size_t{3}, std::size_t{65}}) {
+      std::vector<double> gt(count), gr(count), gz(count);
+      t.evaluate_memory_batch(R.data(), Z.data(), count, lag, seakeep::default_gravity, gt.data(), gr.data(), gz.data());
+      for (std::size_t k = 0; k < count; ++k) {
+        const seakeep::green::TransientGreen a = t.evaluate_memory(R[k], Z[k], lag);
+        const auto same = [](double u, double v) { return u == v || (std::isnan(u) && std::isnan(v)); };
+        ++compared;
+        if (!same(a.Gf_t, gt[k]) || !same(a.dGft_dR, gr[k]) || !same(a.dGft_dZ, gz[k])) ++differ;
+      }
+    }
+  }
+  INFO((t.uses_avx2() ? "AVX2" : "SSE2") << " form; " << differ << " of " << compared << " differ");
+  CHECK(differ == 0);
+  CHECK(compared > 10000);
 }

@@ -177,31 +177,53 @@ inline RankineInfluence panel_influence(const PanelFrame& f, const Vec3& p) noex
 
 }  // namespace detail
 
+/// One source panel with its plane data (centroid, normal, radius, projected corners) formed once:
+/// for many field points against the same panel (the influence matrix's columns, the carried
+/// Rankine potential), where forming them per pair cost as much as a far-field evaluation. Its
+/// values are those of rankine_panel, rankine_panel_image and rankine_panel_self, bit for bit
+/// (those are defined through it).
+class RankinePanel {
+ public:
+  RankinePanel(const Vec3* corners, int n_corners) noexcept : frame_(detail::panel_frame(corners, n_corners)) {}
+  /// Influence at p (see the file comment).
+  RankineInfluence influence(const Vec3& p) const noexcept { return detail::panel_influence(frame_, p); }
+  /// Influence at p of the image panel in z = 0 (source at q' = (qx, qy, −qz)): ∫ 1/|p − q'| dS_q,
+  /// its gradient in p, and ∫ ∂/∂n_q (1/|p − q'|) dS_q (normal n of the original panel).
+  RankineInfluence image_influence(const Vec3& p) const noexcept {
+    RankineInfluence out = detail::panel_influence(frame_, Vec3(p.x(), p.y(), -p.z()));
+    out.gradient.z() = -out.gradient.z();
+    return out;
+  }
+  /// Self-influence at the panel's own centroid (see rankine_panel_self).
+  RankineInfluence self_influence() const noexcept { return detail::panel_exact(frame_, frame_.centroid); }
+  /// The area centroid (the collocation point of self_influence).
+  const Vec3& centroid() const noexcept { return frame_.centroid; }
+
+ private:
+  detail::PanelFrame frame_;
+};
+
 /// Influence at p of the panel with the given 3 or 4 corners (CCW about the normal; see file comment).
 inline RankineInfluence rankine_panel(const Vec3* corners, int n_corners, const Vec3& p) noexcept {
-  return detail::panel_influence(detail::panel_frame(corners, n_corners), p);
+  return RankinePanel(corners, n_corners).influence(p);
 }
 
 /// Influence at p of the image panel in z = 0 (source at q' = (qx, qy, −qz)): ∫ 1/|p − q'| dS_q,
 /// its gradient in p, and ∫ ∂/∂n_q (1/|p − q'|) dS_q (normal n of the original panel).
 inline RankineInfluence rankine_panel_image(const Vec3* corners, int n_corners, const Vec3& p) noexcept {
-  const Vec3 mirrored(p.x(), p.y(), -p.z());
-  RankineInfluence out = rankine_panel(corners, n_corners, mirrored);
-  out.gradient.z() = -out.gradient.z();
-  return out;
+  return RankinePanel(corners, n_corners).image_influence(p);
 }
 
 /// Self-influence at the panel's own centroid: the potential (finite), the principal-value
 /// gradient (in-plane part; normal part 0) and ψ = 0; add ∓solid_angle_jump·n to the gradient
 /// (±solid_angle_jump to ψ) for the limit from the side n points to (+) or the other side (−).
 inline RankineInfluence rankine_panel_self(const Vec3* corners, int n_corners) noexcept {
-  const detail::PanelFrame f = detail::panel_frame(corners, n_corners);
-  return detail::panel_exact(f, f.centroid);
+  return RankinePanel(corners, n_corners).self_influence();
 }
 
 /// Area centroid of the panel (the collocation point rankine_panel_self uses).
 inline Vec3 panel_centroid(const Vec3* corners, int n_corners) noexcept {
-  return detail::panel_frame(corners, n_corners).centroid;
+  return RankinePanel(corners, n_corners).centroid();
 }
 
 }  // namespace seakeep::green

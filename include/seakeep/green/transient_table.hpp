@@ -256,6 +256,16 @@ class TransientKernelTable {
     return evaluate_impl<false, false>(R, Z, t, g);
   }
 
+  /// evaluate_memory at count points (R[k], Z[k]) and one time t, bit for bit as evaluate_memory
+  /// gives each point, into Gf_t[k], dGft_dR[k], dGft_dZ[k] (arrays of count doubles; the outputs
+  /// must not alias the inputs). For the memory sums, whose inner loop is one current point against
+  /// the past points at one lag: the near-patch points' square roots, division and clamps are taken
+  /// four at a time (AVX2 where the CPU has it), their patch lookups in a pass of their own, so the
+  /// chains of dependent operations of neighbouring points overlap; points outside the near table
+  /// (β ≥ small_beta_max, β = 0, t ≤ 0, R = Z = 0, non-finite) take evaluate_memory itself.
+  void evaluate_memory_batch(const double* R, const double* Z, std::size_t count, double t, double g, double* Gf_t,
+                             double* dGft_dR, double* dGft_dZ) const noexcept;
+
   /// Whether evaluate_memory uses the AVX2 form of the near patches on this CPU.
   bool uses_avx2() const noexcept { return avx2_; }
 
@@ -303,6 +313,16 @@ class TransientKernelTable {
                                                                               double g) const noexcept {
     return evaluate_impl<false, true>(R, Z, t, g);
   }
+#endif
+
+  /// evaluate_memory_batch (wide: the AVX2 form; defined in transient_table.cpp).
+  template <bool wide>
+  void batch_impl(const double* R, const double* Z, std::size_t count, double t, double g, double* Gf_t,
+                  double* dGft_dR, double* dGft_dZ) const noexcept;
+#if defined(SEAKEEP_TABLE_AVX2)
+  __attribute__((target("avx2"))) void batch_avx2(const double* R, const double* Z, std::size_t count, double t,
+                                                  double g, double* Gf_t, double* dGft_dR,
+                                                  double* dGft_dZ) const noexcept;
 #endif
 
   /// with_H false: H is not formed where that saves work (the far patches' oscillatory lanes,
