@@ -30,6 +30,22 @@ double seconds_since(Clock::time_point start) {
 /// waterline segment midpoints (z = 0) with w U² N̄_x n_x L_s/(4π g) σ of their panel (derivation of the
 /// line term in convolution_history.cpp); per panel the corners and near-pair data. w: the step's
 /// trapezoidal weight.
+/// geometry::mirror_map of a surface's points at 1e-10 of their extent, also requiring the normals'
+/// images (n_x, −n_y, n_z) to 1e-10 when given; empty when either is not mirror-symmetric.
+std::vector<Index> surface_mirror_map(const Points& points, const Points* normals) {
+  if (points.rows() == 0) return {};
+  const double extent = std::max(1.0, points.cwiseAbs().maxCoeff());
+  std::vector<Index> map = geometry::mirror_map(points, 1e-10 * extent);
+  if (map.empty() || normals == nullptr) return map;
+  for (Index k = 0; k < points.rows(); ++k) {
+    const Index j = map[static_cast<std::size_t>(k)];
+    const Points& nn = *normals;
+    const Vec3 image(nn(k, 0), -nn(k, 1), nn(k, 2));
+    if ((nn.row(j).transpose() - image).norm() > 1e-10) return {};
+  }
+  return map;
+}
+
 PastSurface make_past_surface(const BemPanels& panels, const BodyNonlinearOptions& options, const Eigen::VectorXd& sigma,
                               double w, double time) {
   const Index n = panels.size();
@@ -79,6 +95,7 @@ PastSurface make_past_surface(const BemPanels& panels, const BodyNonlinearOption
     past.points.row(n + s) = line_point[static_cast<std::size_t>(s)].transpose();
     past.strength[n + s] = line_strength[static_cast<std::size_t>(s)];
   }
+  if (options.mirror_symmetry) past.mirror = surface_mirror_map(past.points, nullptr);
   return past;
 }
 
@@ -181,6 +198,8 @@ void BodyNonlinearSolver::set_surface(const geometry::PanelMesh& wetted) {
   const auto start = Clock::now();
   panels_ = prepare_panels(wetted);
   rankine_ = assemble_rankine(panels_);
+  mirror_.clear();
+  if (options_.mirror_symmetry) mirror_ = surface_mirror_map(panels_.collocation, &panels_.normals);
   surface_set_ = true;
   timings_.rankine += seconds_since(start);
 }
@@ -236,6 +255,20 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   std::size_t extra = 0;
   Index widest = 0;  // the most source points of one past surface (the batch buffers' size)
   for (const auto& [m, factor] : terms) widest = std::max(widest, past_[static_cast<std::size_t>(m)].points.rows());
+  // Mirror symmetry in y = 0 (BodyNonlinearOptions::mirror_symmetry): when the current surface and
+  // every past one taken are symmetric, the kernels of current point i against past point k are
+  // those of its image i' = mirror_[i] against k' = s.mirror[k] (the same horizontal distance, depth,
+  // ∂r/∂n and x-offset), so the sums of i' are Σ_k q_{k'} K(i, k) and only one of each pair of
+  // current points is evaluated.
+  bool mirrored = !mirror_.empty();
+  for (const auto& [m, factor] : terms) mirrored = mirrored && !past_[static_cast<std::size_t>(m)].mirror.empty();
+  std::vector<Index> rows;  // the current points evaluated: all, or one of each mirror pair
+  rows.reserve(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i) {
+    if (!mirrored || mirror_[static_cast<std::size_t>(i)] >= i) rows.push_back(i);
+  }
+  if (mirrored) evaluations = evaluations / static_cast<std::size_t>(n) * rows.size();
+  const auto row_count = static_cast<Index>(rows.size());
   if (M > 0) {
 #pragma omp parallel reduction(+ : extra)
     {
@@ -246,10 +279,14 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
         for (auto* v : {&rs, &zs, &gt, &gr, &gz}) v->resize(static_cast<std::size_t>(widest));
       }
 #pragma omp for schedule(dynamic, 4)
-      for (Index i = 0; i < n; ++i) {
+      for (Index row = 0; row < row_count; ++row) {
+        const Index i = rows[static_cast<std::size_t>(row)];
+        const Index image = mirrored ? mirror_[static_cast<std::size_t>(i)] : i;  // i' (i itself on y = 0)
+        const bool pair = image != i;
         const Vec3 p = panels_.collocation.row(i).transpose();
         const Vec3 ni = panels_.normals.row(i).transpose();
         double sum_n = 0.0, sum_p = 0.0, sum_x = 0.0;
+        double image_n = 0.0, image_p = 0.0, image_x = 0.0;  // i′'s sums
         for (Index t = 0; t < term_count; ++t) {
           const int m = terms[static_cast<std::size_t>(t)].first;
           const double factor = terms[static_cast<std::size_t>(t)].second;
@@ -296,6 +333,12 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
               sum_n += d * pn;
               sum_p += d * pp;
               sum_x += d * px;
+              if (pair) {
+                const double d_image = factor * s.density[s.mirror[static_cast<std::size_t>(k)]];
+                image_n += d_image * pn;
+                image_p += d_image * pp;
+                image_x += d_image * px;
+              }
               continue;
             }
             double r;
@@ -315,11 +358,22 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
             sum_n += q * (kern.dGft_dR * dr_dn + kern.dGft_dZ * ni.z());
             sum_p += q * kern.Gf_t;
             if (moving && r > 0.0) sum_x += q * kern.dGft_dR * dx / r;
+            if (pair) {
+              const double q_image = factor * s.strength[s.mirror[static_cast<std::size_t>(k)]];
+              image_n += q_image * (kern.dGft_dR * dr_dn + kern.dGft_dZ * ni.z());
+              image_p += q_image * kern.Gf_t;
+              if (moving && r > 0.0) image_x += q_image * kern.dGft_dR * dx / r;
+            }
           }
         }
         memory_n[i] = sum_n;
         memory_phi[i] = sum_p;
         if (moving) memory_x[i] = sum_x;
+        if (pair) {
+          memory_n[image] = image_n;
+          memory_phi[image] = image_p;
+          if (moving) memory_x[image] = image_x;
+        }
       }
     }
   }
@@ -575,6 +629,7 @@ void BodyNonlinearSolver::restore_state(StateReader& in) {
     p.panels = n;
     p.time = in.get_double();
     p.reference_strength = in.get_matrix("a past surface's reference strengths", reference_sources_.points.rows(), 1);
+    if (options_.mirror_symmetry) p.mirror = surface_mirror_map(p.points, nullptr);
   }
   Eigen::VectorXd convolution = in.get_matrix();
   const std::int64_t bytes = in.get_int();
@@ -607,7 +662,8 @@ void BodyNonlinearSolver::restore_state(StateReader& in) {
   timings_ = timings;
 }
 
-Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eigen::VectorXd& sigma, const Points& points) {
+Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eigen::VectorXd& sigma, const Points& points,
+                                     bool mirror) {
   SEAKEEP_VERIFY(sigma.size() == mesh.panel_count(), "rankine_potential_at: {} source strengths for {} panels",
                  sigma.size(), mesh.panel_count());
   constexpr double inv_4pi = 1.0 / (4.0 * pi);
@@ -620,18 +676,38 @@ Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eige
     for (int c = 0; c < k; ++c) corners[c] = mesh.corner(j, c);
     panels.emplace_back(corners, k);
   }
+  // Mirror symmetry in y = 0 (the points and the panels both symmetric): the point i′ = m[i] sees
+  // panel j′ = mm[j] as i sees j, so its sum is Σ_j σ_j′ P(i, j), from the same evaluations.
+  std::vector<Index> m, mm;
+  if (mirror) {
+    m = surface_mirror_map(points, nullptr);
+    if (!m.empty()) {
+      Points centroids(mesh.panel_count(), 3);
+      for (Index j = 0; j < mesh.panel_count(); ++j) centroids.row(j) = panels[static_cast<std::size_t>(j)].centroid().transpose();
+      mm = surface_mirror_map(centroids, &mesh.normals);
+    }
+  }
+  const bool mirrored = !m.empty() && !mm.empty();
+  std::vector<Index> rows;  // the points evaluated: all, or one of each mirror pair
+  for (Index i = 0; i < points.rows(); ++i) {
+    if (!mirrored || m[static_cast<std::size_t>(i)] >= i) rows.push_back(i);
+  }
   Eigen::VectorXd out(points.rows());
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < points.rows(); ++i) {
+  for (std::size_t row = 0; row < rows.size(); ++row) {
+    const Index i = rows[row];
+    const Index i_image = mirrored ? m[static_cast<std::size_t>(i)] : i;
     const Vec3 p = points.row(i).transpose();
-    double sum = 0.0;
+    double sum = 0.0, sum_image = 0.0;
     for (Index j = 0; j < mesh.panel_count(); ++j) {
       const green::RankinePanel& panel = panels[static_cast<std::size_t>(j)];
       const double direct = panel.influence(p).potential;
       const double image = panel.image_influence(p).potential;
       sum += sigma[j] * (-inv_4pi * (direct - image));
+      if (i_image != i) sum_image += sigma[mm[static_cast<std::size_t>(j)]] * (-inv_4pi * (direct - image));
     }
     out[i] = sum;
+    if (i_image != i) out[i_image] = sum_image;
   }
   return out;
 }

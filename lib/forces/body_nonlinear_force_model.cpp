@@ -38,6 +38,7 @@ bem::BodyNonlinearOptions solver_options(const BodyNonlinearModelOptions& o) {
   s.far_history_lag = o.far_history_lag;
   s.far_history_stride = o.far_history_stride;
   s.reference_lag = o.reference_lag;
+  s.mirror_symmetry = o.mirror_symmetry;
   return s;
 }
 
@@ -338,7 +339,7 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
     }
     Eigen::VectorXd phi;
     if (options_.exact_rankine_carry) {
-      phi = bem::rankine_potential_at(a.mesh, a.sigma, x_solved) +
+      phi = bem::rankine_potential_at(a.mesh, a.sigma, x_solved, options_.mirror_symmetry) +
             bem::carry_to_points(a.body_points, a.body_normals, a.convolution, now.body_points, now.body_normals,
                                  options_.carry_neighbours);
     } else {

@@ -75,11 +75,16 @@ PanelMesh clip_below(const PanelMesh& mesh_in, const SurfaceElevation& eta, cons
     vertices.push_back(p);
     return static_cast<int>(vertices.size()) - 1;
   };
+  vertices.reserve(static_cast<std::size_t>(4 * mesh.panel_count()));
+  panels.reserve(static_cast<std::size_t>(mesh.panel_count()));
+  std::vector<Vec3> poly;  // one panel's wet polygon, its corners on η, their vertex ids
+  std::vector<bool> on_cut;
+  std::vector<int> ids;
   for (Index p = 0; p < mesh.panel_count(); ++p) {
     const int n = mesh.corner_count(p);
     // Sutherland–Hodgman against the single curved boundary η: keep the wet part of the polygon.
-    std::vector<Vec3> poly;
-    std::vector<bool> on_cut;
+    poly.clear();
+    on_cut.clear();
     for (int k = 0; k < n; ++k) {
       const int ia = mesh.panels(p, k);
       const int ib = mesh.panels(p, (k + 1) % n);
@@ -97,8 +102,7 @@ PanelMesh clip_below(const PanelMesh& mesh_in, const SurfaceElevation& eta, cons
       }
     }
     if (poly.size() < 3) continue;
-    std::vector<int> ids;
-    ids.reserve(poly.size());
+    ids.clear();
     for (const Vec3& q : poly) ids.push_back(add_vertex(q));
     // Split into a fan of triangles and quadrilaterals (a pentagon becomes a quad and a triangle).
     const std::size_t m = ids.size();

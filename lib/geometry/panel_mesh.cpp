@@ -6,6 +6,7 @@
 #include <map>
 #include <numeric>
 #include <tuple>
+#include <utility>
 
 #include <seakeep/core/error.hpp>
 #include <seakeep/core/state_archive.hpp>
@@ -116,11 +117,15 @@ PanelMesh transformed(const PanelMesh& mesh, const Pose& pose) {
 
 void merge_coincident_vertices(PanelMesh& mesh, double tolerance) {
   const Index nv = mesh.vertex_count();
-  // Sort vertices along x, then compare neighbours within the tolerance window.
+  // Sort vertices along x, then compare neighbours within the tolerance window. The keys sit
+  // beside their indices (no indirect loads in the comparisons); the comparisons are those of
+  // sorting the indices by x, so the order, ties included, is the same.
+  std::vector<std::pair<double, Index>> keyed(static_cast<std::size_t>(nv));
+  for (Index v = 0; v < nv; ++v) keyed[static_cast<std::size_t>(v)] = {mesh.vertices(v, 0), v};
+  std::sort(keyed.begin(), keyed.end(),
+            [](const std::pair<double, Index>& a, const std::pair<double, Index>& b) { return a.first < b.first; });
   std::vector<Index> order(static_cast<std::size_t>(nv));
-  std::iota(order.begin(), order.end(), Index{0});
-  std::sort(order.begin(), order.end(),
-            [&](Index a, Index b) { return mesh.vertices(a, 0) < mesh.vertices(b, 0); });
+  for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
   std::vector<int> target(static_cast<std::size_t>(nv), -1);
   for (std::size_t i = 0; i < order.size(); ++i) {
     const Index vi = order[i];
@@ -177,6 +182,32 @@ void merge_coincident_vertices(PanelMesh& mesh, double tolerance) {
   }
   mesh.waterline = std::move(waterline);
   mesh.update_properties();
+}
+
+std::vector<Index> mirror_map(const Points& points, double tolerance) {
+  const Index n = points.rows();
+  std::vector<std::pair<double, Index>> by_x(static_cast<std::size_t>(n));
+  for (Index k = 0; k < n; ++k) by_x[static_cast<std::size_t>(k)] = {points(k, 0), k};
+  std::sort(by_x.begin(), by_x.end());
+  std::vector<Index> map(static_cast<std::size_t>(n), -1);
+  for (Index k = 0; k < n; ++k) {
+    const Vec3 image(points(k, 0), -points(k, 1), points(k, 2));
+    auto it = std::lower_bound(by_x.begin(), by_x.end(), std::make_pair(image.x() - tolerance, Index{-1}));
+    Index found = -1;
+    int count = 0;
+    for (; it != by_x.end() && it->first <= image.x() + tolerance; ++it) {
+      if ((points.row(it->second).transpose() - image).norm() <= tolerance) {
+        found = it->second;
+        ++count;
+      }
+    }
+    if (count != 1) return {};
+    map[static_cast<std::size_t>(k)] = found;
+  }
+  for (Index k = 0; k < n; ++k) {
+    if (map[static_cast<std::size_t>(map[static_cast<std::size_t>(k)])] != k) return {};
+  }
+  return map;
 }
 
 double total_area(const PanelMesh& mesh) {

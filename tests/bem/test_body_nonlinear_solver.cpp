@@ -262,3 +262,34 @@ TEST_CASE("Level 3 refuses a past-surface history over its budget as a resource 
   tight.set_surface(mesh);
   CHECK_THROWS_WITH(tight.step(v), Catch::Contains("over the budget of") && Catch::Contains("at step 2"));
 }
+
+TEST_CASE("rankine_potential_at: the Rankine system's P sigma at the collocation points; the mirror pairs change it only by rounding",
+          "[bem][level3]") {
+  // The carried Rankine part of φ (eq. 12 with G0): at the mesh's own collocation points it is the
+  // influence matrix's P σ; at the points of another symmetric surface the mirrored evaluation (one
+  // point of each pair) agrees with every point evaluated; at asymmetric points it is that evaluation.
+  const geometry::WigleyHull hull;
+  Vec6 xi = Vec6::Zero();
+  xi[2] = 0.3;
+  xi[4] = 0.015;
+  const geometry::PanelMesh wet = geometry::panelise_below(hull, geometry::calm_water(), Pose::from_displacements(xi), {10, 3});
+  const bem::BemPanels panels = bem::prepare_panels(wet);
+  const bem::RankineSystem sys = bem::assemble_rankine(panels);
+  Eigen::VectorXd sigma(panels.size());
+  for (Index j = 0; j < panels.size(); ++j) sigma[j] = std::sin(0.7 * j) + 0.1 * panels.collocation(j, 0);
+  const Eigen::VectorXd own = bem::rankine_potential_at(panels.mesh, sigma, panels.collocation);
+  const Eigen::VectorXd expected = sys.potential * sigma;
+  CHECK((own - expected).cwiseAbs().maxCoeff() <= 1e-12 * expected.cwiseAbs().maxCoeff());
+  xi[2] = -0.2;
+  xi[4] = -0.01;
+  const bem::BemPanels other = bem::prepare_panels(
+      geometry::panelise_below(hull, geometry::calm_water(), Pose::from_displacements(xi), {10, 3}));
+  const Eigen::VectorXd all = bem::rankine_potential_at(panels.mesh, sigma, other.collocation, false);
+  const Eigen::VectorXd paired = bem::rankine_potential_at(panels.mesh, sigma, other.collocation, true);
+  INFO("mirrored against every point: " << (all - paired).cwiseAbs().maxCoeff() / all.cwiseAbs().maxCoeff());
+  CHECK((all - paired).cwiseAbs().maxCoeff() <= 1e-13 * all.cwiseAbs().maxCoeff());
+  CHECK(all != paired);  // the image sums are formed in another order: not the same evaluation
+  Points rolled = other.collocation;
+  rolled.col(1).array() += 0.05 * rolled.col(2).array();  // no longer symmetric
+  CHECK(bem::rankine_potential_at(panels.mesh, sigma, rolled, true) == bem::rankine_potential_at(panels.mesh, sigma, rolled, false));
+}

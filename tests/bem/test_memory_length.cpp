@@ -37,6 +37,7 @@ const green::TransientKernelTable& table() {
 
 struct Run {
   Eigen::VectorXd heave, pitch;  ///< Σ φ n_z a and Σ φ (z n_x − x n_z) a per step (φ = P σ + memory)
+  Eigen::VectorXd sway;          ///< Σ φ n_y a per step (the part of φ odd in y)
   std::size_t evaluations = 0;
 };
 
@@ -45,10 +46,14 @@ struct Run {
 /// far_lag, stride: the far-history coarsening (+∞: off); reference_lag: the far history on the
 /// mean wetted surface (+∞: off); scale: a factor on the pose's amplitudes, not on the velocities of
 /// the body condition (0: the hull held at rest with the oscillation's velocities on it); steady: the
-/// body condition also carries the stream U n_x (the steady flow past the hull at speed).
+/// body condition also carries the stream U n_x (the steady flow past the hull at speed); mirror:
+/// BodyNonlinearOptions::mirror_symmetry; roll: a roll amplitude [rad] (in phase with the heave),
+/// which makes the wetted surfaces asymmetric; sway: a sway velocity amplitude [m/s] in the body
+/// condition only (asymmetric sources on symmetric surfaces).
 Run run(double speed, double memory_length, int steps, double dt,
         double far_lag = std::numeric_limits<double>::infinity(), int stride = 3,
-        double reference_lag = std::numeric_limits<double>::infinity(), double scale = 1.0, bool steady = false) {
+        double reference_lag = std::numeric_limits<double>::infinity(), double scale = 1.0, bool steady = false,
+        bool mirror = true, double roll = 0.0, double sway = 0.0) {
   const geometry::WigleyHull hull;
   bem::BodyNonlinearOptions o;
   o.dt = dt;
@@ -59,38 +64,43 @@ Run run(double speed, double memory_length, int steps, double dt,
   o.far_history_lag = far_lag;
   o.far_history_stride = stride;
   o.reference_lag = reference_lag;
+  o.mirror_symmetry = mirror;
   bem::BodyNonlinearSolver solver(o);
   solver.set_reference_surface(geometry::panelise_below(hull, geometry::calm_water(), Pose{}, {8, 2}));
   constexpr double omega = 1.045;
   Run out;
   out.heave.resize(steps + 1);
   out.pitch.resize(steps + 1);
+  out.sway.resize(steps + 1);
   for (int m = 0; m <= steps; ++m) {
     const double t = m * dt;
     // The pose scaled, the body condition not: at scale 0 the oscillation's velocities on the hull at rest.
     const double zeta = scale * 0.3 * std::sin(omega * t), zeta_t = 0.3 * omega * std::cos(omega * t);
     const double theta = scale * 0.02 * std::sin(omega * t + 1.0), theta_t = 0.02 * omega * std::cos(omega * t + 1.0);
     Pose pose;
-    pose.rotation = Eigen::AngleAxisd(theta, Vec3::UnitY()).toRotationMatrix();
+    pose.rotation = Eigen::AngleAxisd(theta, Vec3::UnitY()).toRotationMatrix() *
+                    Eigen::AngleAxisd(roll * std::sin(omega * t), Vec3::UnitX()).toRotationMatrix();
     pose.translation = Vec3(0.0, 0.0, zeta);
     solver.set_surface(geometry::panelise_below(hull, geometry::calm_water(), pose, {8, 2}));
     const bem::BemPanels& p = solver.panels();
     Eigen::VectorXd vn(p.size());
     for (Index i = 0; i < p.size(); ++i) {
       const Vec3 x = p.collocation.row(i).transpose() - pose.translation;
-      const Vec3 v = Vec3(0.0, 0.0, zeta_t) + Vec3(0.0, theta_t, 0.0).cross(x);
+      const Vec3 v = Vec3(0.0, sway * std::cos(omega * t), zeta_t) + Vec3(0.0, theta_t, 0.0).cross(x);
       vn[i] = v.dot(p.normals.row(i).transpose()) + (steady ? speed * p.normals(i, 0) : 0.0);
     }
     const bem::StepPotential s = solver.step(vn);
     const Eigen::VectorXd phi = s.impulsive + s.memory;
-    double h = 0.0, q = 0.0;
+    double h = 0.0, q = 0.0, y = 0.0;
     for (Index i = 0; i < p.size(); ++i) {
       const double a = p.areas[i], x = p.collocation(i, 0), z = p.collocation(i, 2);
       h += phi[i] * p.normals(i, 2) * a;
+      y += phi[i] * p.normals(i, 1) * a;
       q += phi[i] * (z * p.normals(i, 0) - x * p.normals(i, 2)) * a;
     }
     out.heave[m] = h;
     out.pitch[m] = q;
+    out.sway[m] = y;
   }
   out.evaluations = solver.kernel_evaluations();
   return out;
@@ -405,4 +415,42 @@ TEST_CASE("carry_weights: the weights of carry_to_points' fits, summing to 1, re
   // normal times the target's offset from the source surface (the hull heaved 0.3 m, pitched 0.02 rad).
   const Eigen::VectorXd exact = to.collocation * Vec3(0.3, -0.2, 0.7) + Eigen::VectorXd::Constant(to.size(), 2.0);
   CHECK((applied.col(2) - exact).cwiseAbs().maxCoeff() <= 0.8 * (0.3 + 0.02 * 50.0));
+}
+
+TEST_CASE("Mirror symmetry: a symmetric run takes half the kernels for the same sums to rounding; an asymmetric one the direct sums",
+          "[bem][level3]") {
+  // The prescribed heave-pitch motion at Fn 0.2 with the steady stream (8 x 2 per side, Δt 0.4 s,
+  // 12 s): the wetted surfaces stay symmetric in y = 0, so each current point's image takes its
+  // memory sums from the point's own kernels (BodyNonlinearOptions::mirror_symmetry).
+  constexpr double dt = 0.4, speed = 6.264;
+  constexpr int steps = 30;
+  const double inf = std::numeric_limits<double>::infinity();
+  const Run direct = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true, false);
+  const Run mirrored = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true, true);
+  const double scale_h = direct.heave.cwiseAbs().maxCoeff(), scale_p = direct.pitch.cwiseAbs().maxCoeff();
+  const double dh = (direct.heave - mirrored.heave).cwiseAbs().maxCoeff() / scale_h;
+  const double dp = (direct.pitch - mirrored.pitch).cwiseAbs().maxCoeff() / scale_p;
+  INFO("relative differences: heave " << dh << ", pitch " << dp << "; kernels " << mirrored.evaluations << " of "
+                                      << direct.evaluations);
+  CHECK(dh <= 1e-12);
+  CHECK(dp <= 1e-12);
+  // Half the current points are evaluated (no collocation point lies on y = 0).
+  CHECK(2 * mirrored.evaluations == direct.evaluations);
+  // A sway velocity in the body condition only: the sources are odd in y on the symmetric surfaces,
+  // so the images' sums must take each source's image strength; the sway sum Σ φ n_y a sees it.
+  const Run swayed = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true, false, 0.0, 0.5);
+  const Run swayed_mirror = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true, true, 0.0, 0.5);
+  const double scale_s = swayed.sway.cwiseAbs().maxCoeff();
+  INFO("sway sum: relative difference " << (swayed.sway - swayed_mirror.sway).cwiseAbs().maxCoeff() / scale_s);
+  CHECK(scale_s > 0.1 * scale_h);
+  CHECK(2 * swayed_mirror.evaluations == swayed.evaluations);
+  CHECK((swayed.sway - swayed_mirror.sway).cwiseAbs().maxCoeff() <= 1e-12 * scale_s);
+  CHECK((swayed.heave - swayed_mirror.heave).cwiseAbs().maxCoeff() <= 1e-12 * scale_h);
+  // Rolled: no surface is symmetric, every pair is evaluated and the sums are the direct ones bit for bit.
+  const Run rolled = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true, true, 0.02);
+  const Run rolled_direct = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true, false, 0.02);
+  CHECK(rolled.evaluations == rolled_direct.evaluations);
+  CHECK(rolled.heave == rolled_direct.heave);
+  CHECK(rolled.pitch == rolled_direct.pitch);
+  CHECK(rolled.heave != direct.heave);  // the roll did change the surfaces
 }

@@ -244,3 +244,45 @@ TEST_CASE("The to-deck mesh clipped at z = 0 has the mean wetted mesh's waterlin
     CHECK(rel(h1.volume, h0.volume) < 0.02);  // measured 1.1 % (Wigley 16 x 4), 0.7 % (S175 16 x 5)
   }
 }
+
+TEST_CASE("mirror_map pairs each centroid of a symmetric wetted mesh with its image in y = 0", "[panelise]") {
+  // The re-panelised Wigley hull heaved and pitched (a symmetric pose): every panel centroid has its
+  // image; rolled, none does; a point on the centre plane is its own image; a duplicated point, or one
+  // moved by more than the tolerance, leaves the set without a mirror map.
+  const WigleyHull hull;
+  Vec6 xi = Vec6::Zero();
+  xi[2] = 0.4;
+  xi[4] = 0.02;
+  const PanelMesh wet = panelise_below(hull, calm_water(), Pose::from_displacements(xi), {12, 4});
+  const Index n = wet.panel_count();
+  Points centroids(n, 3);
+  for (Index p = 0; p < n; ++p) centroids.row(p) = wet.centroid(p).transpose();
+  const std::vector<Index> m = mirror_map(centroids, 1e-8);
+  REQUIRE(m.size() == static_cast<std::size_t>(n));
+  int self = 0;
+  for (Index k = 0; k < n; ++k) {
+    const Index j = m[static_cast<std::size_t>(k)];
+    CHECK(m[static_cast<std::size_t>(j)] == k);
+    CHECK(std::abs(centroids(j, 0) - centroids(k, 0)) <= 1e-8);
+    CHECK(std::abs(centroids(j, 1) + centroids(k, 1)) <= 1e-8);
+    if (j == k) ++self;
+  }
+  CHECK(self == 0);
+  xi[3] = 0.05;  // rolled
+  const PanelMesh rolled = panelise_below(hull, calm_water(), Pose::from_displacements(xi), {12, 4});
+  Points rc(rolled.panel_count(), 3);
+  for (Index p = 0; p < rolled.panel_count(); ++p) rc.row(p) = rolled.centroid(p).transpose();
+  CHECK(mirror_map(rc, 1e-8).empty());
+  Points extra(n + 1, 3);
+  extra.topRows(n) = centroids;
+  extra.row(n) << 3.0, 0.0, -1.0;  // on the centre plane
+  const std::vector<Index> me = mirror_map(extra, 1e-8);
+  REQUIRE(me.size() == static_cast<std::size_t>(n + 1));
+  CHECK(me[static_cast<std::size_t>(n)] == n);
+  extra.row(n) = centroids.row(0);  // a duplicate: two images for point 0's mirror
+  CHECK(mirror_map(extra, 1e-8).empty());
+  Points moved = centroids;
+  moved(0, 1) += 1e-6;
+  CHECK(mirror_map(moved, 1e-8).empty());
+  CHECK(mirror_map(moved, 1e-5).size() == static_cast<std::size_t>(n));
+}

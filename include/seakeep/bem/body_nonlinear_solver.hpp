@@ -93,6 +93,12 @@ struct BodyNonlinearOptions {
   /// wetted surface the reference one) it gives the direct sums to rounding. +∞ (default): off. Must be ≥ Δt.
   /// The far-history coarsening and T_mem apply to the reference terms as to the direct ones.
   double reference_lag = std::numeric_limits<double>::infinity();
+  /// Use the mirror symmetry in y = 0 where the current and past surfaces have it (head or following
+  /// seas, no sway, roll or yaw): a current point's mirror image sees every past source's image at the
+  /// same horizontal distance and depth, so the memory sums of both come from one set of kernels (half
+  /// the evaluations), the same to rounding. Surfaces that are not symmetric (geometry::mirror_map at
+  /// 1e-10 of their extent) take the direct sums.
+  bool mirror_symmetry = true;
 };
 
 /// The past steps m of the memory sums at step M and the factor on each one's stored strength
@@ -127,6 +133,9 @@ struct PastSurface {
   /// With the reference far history (BodyNonlinearOptions::reference_lag): the strengths lumped onto
   /// the reference surface's source points (empty when off).
   Eigen::VectorXd reference_strength;
+  /// The mirror image in y = 0 of each source point (surface_mirror_map), empty when the surface
+  /// has none; derived from the points, not saved in checkpoints.
+  std::vector<Index> mirror;
 };
 
 /// Level-3 solver: call set_surface() with the step's wetted mesh, then step() with its body
@@ -193,6 +202,8 @@ class BodyNonlinearSolver {
   RankineSystem rankine_;
   bool surface_set_ = false;
   std::vector<PastSurface> past_;
+  /// The current surface's mirror map (collocation points and normals; empty: not symmetric).
+  std::vector<Index> mirror_;
   /// The reference far history: the reference surface's panels and source points (as a PastSurface,
   /// strengths unused), and the coefficients per lag (index: lag in steps; empty until needed):
   /// 4 N̄ × K̄, rows Gf_t, ∂/∂x, ∂/∂y, ∂/∂z of Gf_t at the reference collocation points.
@@ -216,8 +227,11 @@ class BodyNonlinearSolver {
 
 /// The Rankine part of φ, −(1/4π) Σ_j σ_j ∬_j (1/r − 1/r') dS, of the sources σ on `mesh` (whole
 /// surface, earth or ship frame) at arbitrary points (eq. 12 with G0 only; continuous across the panels,
-/// so points on the surface are fine).
-Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eigen::VectorXd& sigma, const Points& points);
+/// so points on the surface are fine). mirror: when the points and the panels are both symmetric in
+/// y = 0 (geometry::mirror_map), one of each pair of points is evaluated and its image's sum taken
+/// from the same panel integrals (half the work, the same to rounding).
+Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eigen::VectorXd& sigma, const Points& points,
+                                     bool mirror = true);
 
 /// The most source points one target's fit of carry_to_points takes when it adds points for their
 /// spread (more only when more are asked for).

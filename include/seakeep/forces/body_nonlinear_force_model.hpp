@@ -75,6 +75,10 @@ struct BodyNonlinearModelOptions {
   /// Far history on the mean wetted surface beyond T_ref [s] (bem::BodyNonlinearOptions::reference_lag;
   /// +∞: off, every past surface where it was).
   double reference_lag = std::numeric_limits<double>::infinity();
+  /// Mirror symmetry in y = 0 where the surfaces have it (bem::BodyNonlinearOptions::mirror_symmetry
+  /// and the carried Rankine part, bem::rankine_potential_at): half the memory kernels and Rankine
+  /// integrals, the same results to rounding. false: every pair evaluated.
+  bool mirror_symmetry = true;
   /// true (default): the earlier steps' Rankine part of φ evaluated exactly at the body-fixed points,
   /// only the convolution part interpolated; false: all of φ interpolated (carry_to_points).
   bool exact_rankine_carry = true;

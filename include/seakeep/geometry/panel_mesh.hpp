@@ -94,6 +94,12 @@ void merge_coincident_vertices(PanelMesh& mesh, double tolerance);
 /// Total area [m²].
 double total_area(const PanelMesh& mesh);
 
+/// The mirror image in the centre plane y = 0 of each point: m[k] is the one point within
+/// `tolerance` [m] of (x_k, −y_k, z_k) (m[k] = k on the plane), so that m[m[k]] = k. Empty when some
+/// point has no such image or more than one: the set is not mirror-symmetric (a hull heeled, swayed
+/// or yawed, an oblique wave's surface).
+std::vector<Index> mirror_map(const Points& points, double tolerance);
+
 /// Checkpoint: the mesh bit for bit (vertices, panels, their centroids, normals and areas, symmetry,
 /// waterline segments, source) into a section of `out`.
 void save_mesh(StateWriter& out, const PanelMesh& mesh);
