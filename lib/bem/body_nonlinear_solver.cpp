@@ -30,22 +30,6 @@ double seconds_since(Clock::time_point start) {
 /// waterline segment midpoints (z = 0) with w U² N̄_x n_x L_s/(4π g) σ of their panel (derivation of the
 /// line term in convolution_history.cpp); per panel the corners and near-pair data. w: the step's
 /// trapezoidal weight.
-/// geometry::mirror_map of a surface's points at 1e-10 of their extent, also requiring the normals'
-/// images (n_x, −n_y, n_z) to 1e-10 when given; empty when either is not mirror-symmetric.
-std::vector<Index> surface_mirror_map(const Points& points, const Points* normals) {
-  if (points.rows() == 0) return {};
-  const double extent = std::max(1.0, points.cwiseAbs().maxCoeff());
-  std::vector<Index> map = geometry::mirror_map(points, 1e-10 * extent);
-  if (map.empty() || normals == nullptr) return map;
-  for (Index k = 0; k < points.rows(); ++k) {
-    const Index j = map[static_cast<std::size_t>(k)];
-    const Points& nn = *normals;
-    const Vec3 image(nn(k, 0), -nn(k, 1), nn(k, 2));
-    if ((nn.row(j).transpose() - image).norm() > 1e-10) return {};
-  }
-  return map;
-}
-
 PastSurface make_past_surface(const BemPanels& panels, const BodyNonlinearOptions& options, const Eigen::VectorXd& sigma,
                               double w, double time) {
   const Index n = panels.size();
@@ -197,7 +181,7 @@ void BodyNonlinearSolver::set_reference_surface(const geometry::PanelMesh& refer
 void BodyNonlinearSolver::set_surface(const geometry::PanelMesh& wetted) {
   const auto start = Clock::now();
   panels_ = prepare_panels(wetted);
-  rankine_ = assemble_rankine(panels_);
+  rankine_ = assemble_rankine(panels_, green::builtin_green_function(), options_.mirror_symmetry);
   mirror_.clear();
   if (options_.mirror_symmetry) mirror_ = surface_mirror_map(panels_.collocation, &panels_.normals);
   surface_set_ = true;
@@ -259,8 +243,11 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   // every past one taken are symmetric, the kernels of current point i against past point k are
   // those of its image i' = mirror_[i] against k' = s.mirror[k] (the same horizontal distance, depth,
   // ∂r/∂n and x-offset), so the sums of i' are Σ_k q_{k'} K(i, k) and only one of each pair of
-  // current points is evaluated.
-  bool mirrored = !mirror_.empty();
+  // current points is evaluated. Only with the table: the exact evaluator's power series magnifies an
+  // ulp of r by up to e^{β²/4} ≈ 10⁷ near β = 8, and an image pair's distances agree to an ulp only
+  // (the mirrored centroids are formed in another order), so that path keeps every pair and matches
+  // level 1 to rounding (tests/bem/test_body_nonlinear_solver.cpp).
+  bool mirrored = table != nullptr && !mirror_.empty();
   for (const auto& [m, factor] : terms) mirrored = mirrored && !past_[static_cast<std::size_t>(m)].mirror.empty();
   std::vector<Index> rows;  // the current points evaluated: all, or one of each mirror pair
   rows.reserve(static_cast<std::size_t>(n));

@@ -8,6 +8,7 @@
 #include <seakeep/core/constants.hpp>
 #include <seakeep/core/error.hpp>
 #include <seakeep/core/watchdog.hpp>
+#include <seakeep/geometry/panel_mesh.hpp>
 #include <seakeep/green/rankine.hpp>
 
 namespace seakeep::bem {
@@ -264,7 +265,25 @@ SingularSystemError singular_system_error(const BemPanels& panels, const Rankine
 
 RankineSystem assemble_rankine(const BemPanels& panels) { return assemble_rankine(panels, green::builtin_green_function()); }
 
+std::vector<Index> surface_mirror_map(const Points& points, const Points* normals) {
+  if (points.rows() == 0) return {};
+  const double extent = std::max(1.0, points.cwiseAbs().maxCoeff());
+  std::vector<Index> map = geometry::mirror_map(points, 1e-10 * extent);
+  if (map.empty() || normals == nullptr) return map;
+  const Points& nn = *normals;
+  for (Index k = 0; k < points.rows(); ++k) {
+    const Index j = map[static_cast<std::size_t>(k)];
+    const Vec3 image(nn(k, 0), -nn(k, 1), nn(k, 2));
+    if ((nn.row(j).transpose() - image).norm() > 1e-10) return {};
+  }
+  return map;
+}
+
 RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenFunction& green) {
+  return assemble_rankine(panels, green, false);
+}
+
+RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenFunction& green, bool mirror) {
   const Index n = panels.size();
   const Index nl = panels.lid_size();
   const Index ns = n + nl;
@@ -290,11 +309,20 @@ RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenF
   }
   constexpr double inv_4pi = 1.0 / (4.0 * pi);
   const Index blocks = (ns + green_block_sources - 1) / green_block_sources;
+  // Mirror symmetry (no lid): column j is asked for when j is the first of its pair (im[j] ≥ j)
+  // and fills its image column im[j] at the image rows; each column is written once.
+  std::vector<Index> im;
+  if (mirror && nl == 0 && green.mirror_symmetric()) im = surface_mirror_map(panels.collocation, &panels.normals);
+  const bool mirrored = !im.empty();
+  const auto first_of_pair = [&](Index j) { return !mirrored || im[static_cast<std::size_t>(j)] >= j; };
 #pragma omp parallel
   {
     green::InfluenceValues values;
 #pragma omp for schedule(dynamic, 1)
     for (Index b = 0; b < blocks; ++b) {
+      bool wanted = false;
+      for (Index j = b * green_block_sources; j < std::min(ns, (b + 1) * green_block_sources); ++j) wanted = wanted || first_of_pair(j);
+      if (!wanted) continue;
       green::InfluenceBlock block;
       block.fields = &fields;
       block.sources = &sources;
@@ -306,6 +334,8 @@ RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenF
       green.influence(block, values);
       for (Index c = 0; c < block.source_count; ++c) {
         const Index j = block.source_begin + c;
+        if (!first_of_pair(j)) continue;
+        const Index j_image = mirrored ? im[static_cast<std::size_t>(j)] : j;
         for (Index i = 0; i < ns; ++i) {
           const double phi = -inv_4pi * values.potential(i, c);
           if (i >= n) {
@@ -316,6 +346,12 @@ RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenF
             sys.potential(i, j) = phi;
             sys.normal_derivative(i, j) = (i == j ? 0.5 : 0.0) - inv_4pi * gradient.dot(ni);
             sys.gradient_x(i, j) = (i == j ? 0.5 * ni.x() : 0.0) - inv_4pi * gradient.x();
+            if (j_image != j) {
+              const Index i_image = im[static_cast<std::size_t>(i)];
+              sys.potential(i_image, j_image) = sys.potential(i, j);
+              sys.normal_derivative(i_image, j_image) = sys.normal_derivative(i, j);
+              sys.gradient_x(i_image, j_image) = sys.gradient_x(i, j);
+            }
           }
         }
       }

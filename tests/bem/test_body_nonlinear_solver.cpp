@@ -293,3 +293,34 @@ TEST_CASE("rankine_potential_at: the Rankine system's P sigma at the collocation
   rolled.col(1).array() += 0.05 * rolled.col(2).array();  // no longer symmetric
   CHECK(bem::rankine_potential_at(panels.mesh, sigma, rolled, true) == bem::rankine_potential_at(panels.mesh, sigma, rolled, false));
 }
+
+TEST_CASE("assemble_rankine with the mirror symmetry: the same matrices to rounding, the same LU; asymmetric panels unchanged",
+          "[bem][level3]") {
+  // The image's column is the panel's own at the image rows, A(i′, j′) = A(i, j); the potential, the
+  // normal-derivative and the x-gradient matrices all agree with every column asked for.
+  const geometry::WigleyHull hull;
+  Vec6 xi = Vec6::Zero();
+  xi[2] = 0.3;
+  xi[4] = 0.015;
+  const bem::BemPanels sym = bem::prepare_panels(
+      geometry::panelise_below(hull, geometry::calm_water(), Pose::from_displacements(xi), {10, 3}));
+  const green::PanelGreenFunction& g0 = green::builtin_green_function();
+  const bem::RankineSystem all = bem::assemble_rankine(sym, g0, false);
+  const bem::RankineSystem paired = bem::assemble_rankine(sym, g0, true);
+  const auto rel = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+  };
+  INFO("potential " << rel(paired.potential, all.potential) << ", normal derivative "
+                    << rel(paired.normal_derivative, all.normal_derivative) << ", x-gradient "
+                    << rel(paired.gradient_x, all.gradient_x));
+  CHECK(rel(paired.potential, all.potential) <= 1e-13);
+  CHECK(rel(paired.normal_derivative, all.normal_derivative) <= 1e-13);
+  CHECK(rel(paired.gradient_x, all.gradient_x) <= 1e-13);
+  CHECK(paired.potential != all.potential);  // the image columns were filled, not asked for
+  const Eigen::VectorXd v = sym.normals.col(2);
+  CHECK(rel(paired.solve(v, Eigen::MatrixXd()), all.solve(v, Eigen::MatrixXd())) <= 1e-12);
+  xi[3] = 0.05;  // heeled: not symmetric, every column asked for
+  const bem::BemPanels heeled = bem::prepare_panels(
+      geometry::panelise_below(hull, geometry::calm_water(), Pose::from_displacements(xi), {10, 3}));
+  CHECK(bem::assemble_rankine(heeled, g0, true).normal_derivative == bem::assemble_rankine(heeled, g0, false).normal_derivative);
+}

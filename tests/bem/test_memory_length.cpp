@@ -446,11 +446,12 @@ TEST_CASE("Mirror symmetry: a symmetric run takes half the kernels for the same 
   CHECK(2 * swayed_mirror.evaluations == swayed.evaluations);
   CHECK((swayed.sway - swayed_mirror.sway).cwiseAbs().maxCoeff() <= 1e-12 * scale_s);
   CHECK((swayed.heave - swayed_mirror.heave).cwiseAbs().maxCoeff() <= 1e-12 * scale_h);
-  // Rolled: no surface is symmetric, every pair is evaluated and the sums are the direct ones bit for bit.
+  // Rolled: after the first step no surface is symmetric and every pair is evaluated (only the first
+  // step's Rankine system, upright, is assembled from mirrored columns).
   const Run rolled = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true, true, 0.02);
   const Run rolled_direct = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true, false, 0.02);
   CHECK(rolled.evaluations == rolled_direct.evaluations);
-  CHECK(rolled.heave == rolled_direct.heave);
-  CHECK(rolled.pitch == rolled_direct.pitch);
-  CHECK(rolled.heave != direct.heave);  // the roll did change the surfaces
+  CHECK((rolled.heave - rolled_direct.heave).cwiseAbs().maxCoeff() <= 1e-12 * scale_h);
+  CHECK((rolled.pitch - rolled_direct.pitch).cwiseAbs().maxCoeff() <= 1e-12 * scale_p);
+  CHECK((rolled.heave - direct.heave).cwiseAbs().maxCoeff() > 1e-6 * scale_h);  // the roll did change the surfaces
 }

@@ -97,7 +97,8 @@ struct BodyNonlinearOptions {
   /// seas, no sway, roll or yaw): a current point's mirror image sees every past source's image at the
   /// same horizontal distance and depth, so the memory sums of both come from one set of kernels (half
   /// the evaluations), the same to rounding. Surfaces that are not symmetric (geometry::mirror_map at
-  /// 1e-10 of their extent) take the direct sums.
+  /// 1e-10 of their extent) take the direct sums, and so does the exact kernel (kernel_table null),
+  /// whose power series magnifies the ulp by which an image pair's distances differ.
   bool mirror_symmetry = true;
 };
 

@@ -119,6 +119,17 @@ RankineSystem assemble_rankine(const BemPanels& panels);
 /// body panels, then the lid's). With green::builtin_green_function() it is assemble_rankine(panels).
 RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenFunction& green);
 
+/// The same, with mirror = true using the mirror symmetry in y = 0 where it holds (a kernel that
+/// declares it, green::PanelGreenFunction::mirror_symmetric; panels symmetric by surface_mirror_map;
+/// no lid): the columns of one panel of each mirror pair are asked for and the image's column is the
+/// same values at the image rows, A(i′, j′) = A(i, j) (half the evaluations, the same to rounding).
+RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenFunction& green, bool mirror);
+
+/// The mirror image in y = 0 of each point (geometry::mirror_map at 1e-10 of the points' extent),
+/// also requiring each normal's image (n_x, −n_y, n_z) to 1e-10 when normals are given: the pairs the
+/// BEM's symmetric evaluations use. Empty when the surface is not symmetric.
+std::vector<Index> surface_mirror_map(const Points& points, const Points* normals = nullptr);
+
 /// Field points × sources per block handed to a PanelGreenFunction by the assembler: every field
 /// point against this many source panels.
 inline constexpr Index green_block_sources = 16;

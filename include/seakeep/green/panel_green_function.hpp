@@ -70,6 +70,11 @@ class PanelGreenFunction {
   [[nodiscard]] virtual std::string_view name() const noexcept = 0;
   /// Fills `out` for the block (see InfluenceValues).
   virtual void influence(const InfluenceBlock& block, InfluenceValues& out) const = 0;
+  /// Whether G is unchanged when p and q are both mirrored in y = 0 (true of every kernel of the
+  /// horizontal distance and the depths, as G0 and the free-surface kernels): the assembler may then
+  /// take the mirror image of a panel's column from the panel's own (assemble_rankine, mirror).
+  /// Default false: every column is asked for.
+  [[nodiscard]] virtual bool mirror_symmetric() const noexcept { return false; }
 
  protected:
   PanelGreenFunction() = default;
@@ -88,6 +93,8 @@ class RankineImageGreenFunction final : public PanelGreenFunction {
   [[nodiscard]] std::string_view name() const noexcept override { return "rankine-image"; }
   /// G0 = 1/r − 1/r' over the block, rankine_panel_self on a panel's own centroid.
   void influence(const InfluenceBlock& block, InfluenceValues& out) const override;
+  /// true: G0 depends on the horizontal distance and the depths only.
+  [[nodiscard]] bool mirror_symmetric() const noexcept override { return true; }
 };
 
 /// The shared instance of the built-in kernel (stateless).

@@ -184,6 +184,7 @@ inline RankineInfluence panel_influence(const PanelFrame& f, const Vec3& p) noex
 /// (those are defined through it).
 class RankinePanel {
  public:
+  /// The panel with 3 or 4 corners (CCW about the normal; see the file comment).
   RankinePanel(const Vec3* corners, int n_corners) noexcept : frame_(detail::panel_frame(corners, n_corners)) {}
   /// Influence at p (see the file comment).
   RankineInfluence influence(const Vec3& p) const noexcept { return detail::panel_influence(frame_, p); }
