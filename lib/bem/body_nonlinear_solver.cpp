@@ -176,6 +176,15 @@ void BodyNonlinearSolver::set_reference_surface(const geometry::PanelMesh& refer
   reference_sources_ = make_past_surface(reference_, options_, Eigen::VectorXd::Zero(reference_.size()), 0.0, 0.0);
   reference_cache_.assign(static_cast<std::size_t>(options_.steps) + 1, Eigen::MatrixXd());
   reference_counted_.assign(reference_cache_.size(), 0);
+  // Mirror symmetry of the reference surface (as in step(): with the table only), its source points too.
+  reference_mirror_.clear();
+  if (options_.mirror_symmetry && options_.kernel_table != nullptr && !reference_sources_.mirror.empty()) {
+    reference_mirror_ = surface_mirror_map(reference_.collocation, &reference_.normals);
+  }
+  reference_rows_.clear();
+  for (Index i = 0; i < reference_.size(); ++i) {
+    if (reference_mirror_.empty() || reference_mirror_[static_cast<std::size_t>(i)] >= i) reference_rows_.push_back(i);
+  }
 }
 
 void BodyNonlinearSolver::set_surface(const geometry::PanelMesh& wetted) {
@@ -432,7 +441,7 @@ const Eigen::MatrixXd& BodyNonlinearSolver::reference_coefficients(int lag) {
   // at this lag, per unit strength, as step() takes it between current and past points (the same
   // near-pair rule), and its gradient at the field point: Gf_t, ∂/∂x, ∂/∂y, ∂/∂z.
   const PastSurface& s = reference_sources_;
-  const Index nr = reference_.size(), kr = s.points.rows();
+  const Index nr = static_cast<Index>(reference_rows_.size()), kr = s.points.rows();  // rows kept, sources
   const double t = lag * options_.dt, g = options_.g, shift = options_.speed * t;
   const green::TransientKernelTable* table = options_.kernel_table;
   const auto kernel = [&](double r, double z) {
@@ -441,7 +450,8 @@ const Eigen::MatrixXd& BodyNonlinearSolver::reference_coefficients(int lag) {
   c.resize(4 * nr, kr);
   std::size_t extra = 0;
 #pragma omp parallel for schedule(dynamic, 4) reduction(+ : extra)
-  for (Index i = 0; i < nr; ++i) {
+  for (Index row = 0; row < nr; ++row) {
+    const Index i = reference_rows_[static_cast<std::size_t>(row)];
     const Vec3 p = reference_.collocation.row(i).transpose();
     for (Index k = 0; k < kr; ++k) {
       const double dx = p.x() - s.points(k, 0) + shift, dy = p.y() - s.points(k, 1);
@@ -472,7 +482,7 @@ const Eigen::MatrixXd& BodyNonlinearSolver::reference_coefficients(int lag) {
         }
         v[3] = kk.dGft_dZ;
       }
-      for (int q = 0; q < 4; ++q) c(q * nr + i, k) = v[q];
+      for (int q = 0; q < 4; ++q) c(q * nr + row, k) = v[q];
     }
   }
   // Counted once per lag: a lag rebuilt after restore_state() was counted before the save.
@@ -495,25 +505,61 @@ void BodyNonlinearSolver::add_reference_history(const std::vector<std::pair<int,
                                                 Eigen::VectorXd& memory_x) {
   const Index nr = reference_.size();
   for (const auto& [m, factor] : terms) reference_coefficients(M - m);
-  // Σ over the terms of factor · C(lag) s̄^m at the reference points, rows in chunks over the threads
-  // (each row summed in the terms' order whatever the thread count).
-  Eigen::VectorXd sums = Eigen::VectorXd::Zero(4 * nr);
+  Eigen::MatrixXd values(nr, 7);
   constexpr Index chunk = 64;
-  const Index chunks = (4 * nr + chunk - 1) / chunk;
+  if (reference_mirror_.empty()) {
+    // Σ over the terms of factor · C(lag) s̄^m at the reference points, rows in chunks over the
+    // threads (each row summed in the terms' order whatever the thread count).
+    Eigen::VectorXd sums = Eigen::VectorXd::Zero(4 * nr);
+    const Index chunks = (4 * nr + chunk - 1) / chunk;
 #pragma omp parallel for schedule(static)
-  for (Index b = 0; b < chunks; ++b) {
-    const Index r0 = b * chunk, len = std::min(chunk, 4 * nr - r0);
+    for (Index b = 0; b < chunks; ++b) {
+      const Index r0 = b * chunk, len = std::min(chunk, 4 * nr - r0);
+      for (const auto& [m, factor] : terms) {
+        const Eigen::MatrixXd& c = reference_cache_[static_cast<std::size_t>(M - m)];
+        sums.segment(r0, len).noalias() +=
+            c.middleRows(r0, len) * (factor * past_[static_cast<std::size_t>(m)].reference_strength);
+      }
+    }
+    for (int q = 0; q < 4; ++q) values.col(q) = sums.segment(q * nr, nr);
+  } else {
+    // Mirrored: the kept rows against the strengths s̄ (their own sums) and against the image
+    // strengths s̄_{k′} (their images' sums, ∂/∂y changing sign), both columns from one read of C.
+    const Index np = static_cast<Index>(reference_rows_.size());
+    const std::vector<Index>& km = reference_sources_.mirror;
+    std::vector<Eigen::MatrixXd> strengths;
+    strengths.reserve(terms.size());
     for (const auto& [m, factor] : terms) {
-      const Eigen::MatrixXd& c = reference_cache_[static_cast<std::size_t>(M - m)];
-      sums.segment(r0, len).noalias() +=
-          c.middleRows(r0, len) * (factor * past_[static_cast<std::size_t>(m)].reference_strength);
+      const Eigen::VectorXd& sb = past_[static_cast<std::size_t>(m)].reference_strength;
+      Eigen::MatrixXd two(sb.size(), 2);
+      for (Index k = 0; k < sb.size(); ++k) {
+        two(k, 0) = factor * sb[k];
+        two(k, 1) = factor * sb[km[static_cast<std::size_t>(k)]];
+      }
+      strengths.push_back(std::move(two));
+    }
+    Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(4 * np, 2);
+    const Index chunks = (4 * np + chunk - 1) / chunk;
+#pragma omp parallel for schedule(static)
+    for (Index b = 0; b < chunks; ++b) {
+      const Index r0 = b * chunk, len = std::min(chunk, 4 * np - r0);
+      for (std::size_t t = 0; t < terms.size(); ++t) {
+        const Eigen::MatrixXd& c = reference_cache_[static_cast<std::size_t>(M - terms[t].first)];
+        sums.middleRows(r0, len).noalias() += c.middleRows(r0, len) * strengths[t];
+      }
+    }
+    for (Index row = 0; row < np; ++row) {
+      const Index i = reference_rows_[static_cast<std::size_t>(row)];
+      const Index image = reference_mirror_[static_cast<std::size_t>(i)];
+      for (int q = 0; q < 4; ++q) {
+        values(i, q) = sums(q * np + row, 0);
+        if (image != i) values(image, q) = (q == 2 ? -1.0 : 1.0) * sums(q * np + row, 1);
+      }
     }
   }
   // To the current points: the local linear fit of carry_to_points (ship frame) of Gf_t's sum, its
   // gradient and the reference points themselves, so that φ(x) = φ̄ + ∇φ̄ · (x − x̄) with x̄ the
   // fitted foot point on the reference surface (first order in the point's offset from it).
-  Eigen::MatrixXd values(nr, 7);
-  for (int q = 0; q < 4; ++q) values.col(q) = sums.segment(q * nr, nr);
   values.rightCols(3) = reference_.collocation;
   const Eigen::MatrixXd carried =
       carry_to_points(reference_.collocation, reference_.normals, values, panels_.collocation, panels_.normals);

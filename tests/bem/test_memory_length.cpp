@@ -446,6 +446,15 @@ TEST_CASE("Mirror symmetry: a symmetric run takes half the kernels for the same 
   CHECK(2 * swayed_mirror.evaluations == swayed.evaluations);
   CHECK((swayed.sway - swayed_mirror.sway).cwiseAbs().maxCoeff() <= 1e-12 * scale_s);
   CHECK((swayed.heave - swayed_mirror.heave).cwiseAbs().maxCoeff() <= 1e-12 * scale_h);
+  // The same with the reference far history beyond 4 s: its coefficient rows are kept for one point
+  // of each pair on the symmetric reference surface, the images' sums against the image strengths.
+  const Run ref_swayed = run(speed, inf, steps, dt, inf, 3, 4.0, 1.0, true, false, 0.0, 0.5);
+  const Run ref_swayed_mirror = run(speed, inf, steps, dt, inf, 3, 4.0, 1.0, true, true, 0.0, 0.5);
+  INFO("reference history, sway sum: relative difference "
+       << (ref_swayed.sway - ref_swayed_mirror.sway).cwiseAbs().maxCoeff() / scale_s);
+  CHECK(ref_swayed_mirror.evaluations < ref_swayed.evaluations);
+  CHECK((ref_swayed.sway - ref_swayed_mirror.sway).cwiseAbs().maxCoeff() <= 1e-12 * scale_s);
+  CHECK((ref_swayed.heave - ref_swayed_mirror.heave).cwiseAbs().maxCoeff() <= 1e-12 * scale_h);
   // Rolled: after the first step no surface is symmetric and every pair is evaluated (only the first
   // step's Rankine system, upright, is assembled from mirrored columns).
   const Run rolled = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true, true, 0.02);

@@ -210,6 +210,11 @@ class BodyNonlinearSolver {
   /// 4 N̄ × K̄, rows Gf_t, ∂/∂x, ∂/∂y, ∂/∂z of Gf_t at the reference collocation points.
   BemPanels reference_;
   PastSurface reference_sources_;
+  /// The reference points whose coefficient rows are kept: all, or with the mirror symmetry (the
+  /// reference surface symmetric, the tabulated kernel) one of each pair, the image's sums then
+  /// taken from the same rows against the image strengths (reference_mirror_, empty when not).
+  std::vector<Index> reference_rows_;
+  std::vector<Index> reference_mirror_;
   std::vector<Eigen::MatrixXd> reference_cache_;
   std::size_t reference_bytes_ = 0;  ///< held by reference_cache_ (not saved: rebuilt on use)
   /// Per lag: 1 once its coefficients' kernels are in evaluations_ (saved, so that a restored solver
