@@ -2,7 +2,9 @@
 #include <seakeep/geometry/hulls.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <seakeep/core/constants.hpp>
@@ -18,6 +20,22 @@ void verify_particulars(const HullParticulars& p, const char* hull) {
 }
 }  // namespace
 
+namespace {
+std::atomic<std::uint64_t> next_girth_cache_key{1};
+
+/// One thread's girth measure of the last station sampled: the hull's key, its sampling, u, and
+/// the measure at the samples (empty: a section of no length).
+struct GirthCache {
+  std::uint64_t key = 0;
+  int samples = 0;
+  double weight = 0.0;
+  double u = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> measure;
+};
+}  // namespace
+
+SectionHull::SectionHull() noexcept : girth_cache_key_(next_girth_cache_key.fetch_add(1)) {}
+
 Vec3 SectionHull::point(double u, double v) const {
   u = std::clamp(u, 0.0, 1.0);
   v = std::clamp(v, 0.0, 1.0);
@@ -25,7 +43,30 @@ Vec3 SectionHull::point(double u, double v) const {
   // v is the fraction of a girth measure m = ℓ/G + λ K/K_G, with ℓ the arc length, G the girth,
   // K = ∫ κ^(1/3) ds (κ the section's curvature) and K_G its total: the κ^(1/3) density
   // equidistributes the chord (area) error of the polygon inscribed in a curve, the length term
-  // keeps flat parts resolved. Uniform v then puts more nodes round the bilge.
+  // keeps flat parts resolved. Uniform v then puts more nodes round the bilge. The measure depends
+  // on u alone: kept per thread for the last station (the mesher asks for many v at one u).
+  const int n = girth_samples;
+  thread_local GirthCache cache;
+  if (cache.key != girth_cache_key_ || cache.samples != n || cache.weight != turning_weight || !(cache.u == u)) {
+    cache.measure = girth_measure(u);
+    cache.key = girth_cache_key_;
+    cache.samples = n;
+    cache.weight = turning_weight;
+    cache.u = u;
+  }
+  const std::vector<double>& measure = cache.measure;
+  if (measure.empty()) return section_point(u, v);
+  const double target = v * measure.back();
+  const auto it = std::lower_bound(measure.begin(), measure.end(), target);
+  const auto i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - measure.begin()));
+  const double m0 = measure[i - 1];
+  const double m1 = measure[i];
+  const double frac = m1 > m0 ? (target - m0) / (m1 - m0) : 0.0;
+  const double s = (static_cast<double>(i) - 1.0 + frac) / n;
+  return section_point(u, s);
+}
+
+std::vector<double> SectionHull::girth_measure(double u) const {
   const int n = girth_samples;
   std::vector<Vec3> p(static_cast<std::size_t>(n) + 1);
   for (int i = 0; i <= n; ++i) p[static_cast<std::size_t>(i)] = section_point(u, static_cast<double>(i) / n);
@@ -52,20 +93,13 @@ Vec3 SectionHull::point(double u, double v) const {
     bending[i] = bending[i - 1] + std::cbrt(kappa) * chord[i];
   }
   const double girth = length.back();
-  if (!(girth > 0.0)) return section_point(u, v);
+  if (!(girth > 0.0)) return {};
   std::vector<double> measure(p.size());
   const double total_bending = bending.back();
   for (std::size_t i = 0; i < p.size(); ++i) {
     measure[i] = length[i] / girth + (total_bending > 0.0 ? turning_weight * bending[i] / total_bending : 0.0);
   }
-  const double target = v * measure.back();
-  const auto it = std::lower_bound(measure.begin(), measure.end(), target);
-  const auto i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - measure.begin()));
-  const double m0 = measure[i - 1];
-  const double m1 = measure[i];
-  const double frac = m1 > m0 ? (target - m0) / (m1 - m0) : 0.0;
-  const double s = (static_cast<double>(i) - 1.0 + frac) / n;
-  return section_point(u, s);
+  return measure;
 }
 
 WigleyHull::WigleyHull(HullParticulars p) : p_(p) { verify_particulars(p_, "wigley"); }

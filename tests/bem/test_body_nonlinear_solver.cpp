@@ -276,7 +276,7 @@ TEST_CASE("rankine_potential_at: the Rankine system's P sigma at the collocation
   const bem::BemPanels panels = bem::prepare_panels(wet);
   const bem::RankineSystem sys = bem::assemble_rankine(panels);
   Eigen::VectorXd sigma(panels.size());
-  for (Index j = 0; j < panels.size(); ++j) sigma[j] = std::sin(0.7 * j) + 0.1 * panels.collocation(j, 0);
+  for (Index j = 0; j < panels.size(); ++j) sigma[j] = std::sin(0.7 * static_cast<double>(j)) + 0.1 * panels.collocation(j, 0);
   const Eigen::VectorXd own = bem::rankine_potential_at(panels.mesh, sigma, panels.collocation);
   const Eigen::VectorXd expected = sys.potential * sigma;
   CHECK((own - expected).cwiseAbs().maxCoeff() <= 1e-12 * expected.cwiseAbs().maxCoeff());

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 /// Analytic hull surfaces: the Wigley hulls and the validation bodies.
+#include <cstdint>
+#include <vector>
+
 #include <seakeep/geometry/hull_surface.hpp>
 
 namespace seakeep::geometry {
@@ -9,6 +12,8 @@ namespace seakeep::geometry {
 /// raw parameter s ∈ [0,1] (keel → deck edge); this class maps v to a girth measure (arc length
 /// plus a share `turning_weight` for the turning of the section, sampled with `girth_samples`
 /// chords) so that uniform v gives even panels with more of them round the bilge.
+/// point() keeps, per thread, the girth measure of the last station it sampled (the same values:
+/// it depends on u alone), so section_point must be a pure function of (u, s) for the object's life.
 class SectionHull : public HullSurface {
  public:
   [[nodiscard]] Vec3 point(double u, double v) const final;
@@ -16,11 +21,19 @@ class SectionHull : public HullSurface {
   [[nodiscard]] virtual Vec3 section_point(double u, double s) const = 0;
 
  protected:
+  /// Gives the hull its own key in point()'s per-thread cache (copies share it: the same sections).
+  SectionHull() noexcept;
+  /// The girth measure m at the girth_samples + 1 samples of the section at u (empty: no length).
+  [[nodiscard]] std::vector<double> girth_measure(double u) const;
+
   /// Number of chords over s ∈ [0, 1] that sample the girth measure at each point() call.
   int girth_samples = 96;
   /// Weight λ of the curvature term in the girth measure m = ℓ/G + λ K/K_G (ℓ arc length, G girth,
   /// K = ∫ κ^(1/3) ds, K_G its total); 0: v proportional to arc length.
   double turning_weight = 2.0;
+
+ private:
+  std::uint64_t girth_cache_key_;  ///< never reused: a hull made at a freed one's address misses the cache
 };
 
 /// The Wigley hull of Singh & Sen (2007) eq. (22) (METHOD.md §9):
