@@ -27,7 +27,8 @@
 /// against the accurate evaluator on a dense grid with every patch edge (μ = 0, β = 8.34, where that
 /// evaluator itself is off by up to 1.8e-7). Beyond β = 60 the tested bound is 1e-6·(β/60)³ (F_R, F_Z
 /// grow like λ^{3/2} at μ = 0, so amplitude errors are magnified), checked to β = 300. Cost ≈ 80–95 ns per evaluation (not the 40 ns target;
-/// why in benchmarks/README.md).
+/// why in benchmarks/README.md); through evaluate_memory_batch, 39 ns per evaluation with the sums
+/// of the level-3 memory loop (AVX2; benchmarks/bem/bench_level3_kernel).
 ///
 /// No static state: each TransientKernelTable owns its data; it is immutable after construction, so
 /// one table may be shared by threads, and two simulations never share one by accident.
