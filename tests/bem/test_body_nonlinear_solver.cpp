@@ -31,6 +31,16 @@ Eigen::VectorXd body_condition(const bem::BemPanels& p, int step, double dt) {
   return v;
 }
 
+/// The Wigley hull re-panelised (10 x 3 per side) below z = 0 at a heave [m], pitch and roll [rad].
+bem::BemPanels posed_wigley(double heave, double pitch, double roll = 0.0) {
+  Vec6 xi = Vec6::Zero();
+  xi[2] = heave;
+  xi[3] = roll;
+  xi[4] = pitch;
+  return bem::prepare_panels(
+      geometry::panelise_below(geometry::WigleyHull(), geometry::calm_water(), Pose::from_displacements(xi), {10, 3}));
+}
+
 double relative(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return (a - b).cwiseAbs().maxCoeff() / std::max(b.cwiseAbs().maxCoeff(), 1e-300);
 }
@@ -268,22 +278,14 @@ TEST_CASE("rankine_potential_at: the Rankine system's P sigma at the collocation
   // The carried Rankine part of φ (eq. 12 with G0): at the mesh's own collocation points it is the
   // influence matrix's P σ; at the points of another symmetric surface the mirrored evaluation (one
   // point of each pair) agrees with every point evaluated; at asymmetric points it is that evaluation.
-  const geometry::WigleyHull hull;
-  Vec6 xi = Vec6::Zero();
-  xi[2] = 0.3;
-  xi[4] = 0.015;
-  const geometry::PanelMesh wet = geometry::panelise_below(hull, geometry::calm_water(), Pose::from_displacements(xi), {10, 3});
-  const bem::BemPanels panels = bem::prepare_panels(wet);
+  const bem::BemPanels panels = posed_wigley(0.3, 0.015);
   const bem::RankineSystem sys = bem::assemble_rankine(panels);
   Eigen::VectorXd sigma(panels.size());
   for (Index j = 0; j < panels.size(); ++j) sigma[j] = std::sin(0.7 * static_cast<double>(j)) + 0.1 * panels.collocation(j, 0);
   const Eigen::VectorXd own = bem::rankine_potential_at(panels.mesh, sigma, panels.collocation);
   const Eigen::VectorXd expected = sys.potential * sigma;
   CHECK((own - expected).cwiseAbs().maxCoeff() <= 1e-12 * expected.cwiseAbs().maxCoeff());
-  xi[2] = -0.2;
-  xi[4] = -0.01;
-  const bem::BemPanels other = bem::prepare_panels(
-      geometry::panelise_below(hull, geometry::calm_water(), Pose::from_displacements(xi), {10, 3}));
+  const bem::BemPanels other = posed_wigley(-0.2, -0.01);
   const Eigen::VectorXd all = bem::rankine_potential_at(panels.mesh, sigma, other.collocation, false);
   const Eigen::VectorXd paired = bem::rankine_potential_at(panels.mesh, sigma, other.collocation, true);
   INFO("mirrored against every point: " << (all - paired).cwiseAbs().maxCoeff() / all.cwiseAbs().maxCoeff());
@@ -298,12 +300,7 @@ TEST_CASE("assemble_rankine with the mirror symmetry: the same matrices to round
           "[bem][level3]") {
   // The image's column is the panel's own at the image rows, A(i′, j′) = A(i, j); the potential, the
   // normal-derivative and the x-gradient matrices all agree with every column asked for.
-  const geometry::WigleyHull hull;
-  Vec6 xi = Vec6::Zero();
-  xi[2] = 0.3;
-  xi[4] = 0.015;
-  const bem::BemPanels sym = bem::prepare_panels(
-      geometry::panelise_below(hull, geometry::calm_water(), Pose::from_displacements(xi), {10, 3}));
+  const bem::BemPanels sym = posed_wigley(0.3, 0.015);
   const green::PanelGreenFunction& g0 = green::builtin_green_function();
   const bem::RankineSystem all = bem::assemble_rankine(sym, g0, false);
   const bem::RankineSystem paired = bem::assemble_rankine(sym, g0, true);
@@ -319,8 +316,6 @@ TEST_CASE("assemble_rankine with the mirror symmetry: the same matrices to round
   CHECK(paired.potential != all.potential);  // the image columns were filled, not asked for
   const Eigen::VectorXd v = sym.normals.col(2);
   CHECK(rel(paired.solve(v, Eigen::MatrixXd()), all.solve(v, Eigen::MatrixXd())) <= 1e-12);
-  xi[3] = 0.05;  // heeled: not symmetric, every column asked for
-  const bem::BemPanels heeled = bem::prepare_panels(
-      geometry::panelise_below(hull, geometry::calm_water(), Pose::from_displacements(xi), {10, 3}));
+  const bem::BemPanels heeled = posed_wigley(0.3, 0.015, 0.05);  // not symmetric, every column asked for
   CHECK(bem::assemble_rankine(heeled, g0, true).normal_derivative == bem::assemble_rankine(heeled, g0, false).normal_derivative);
 }
