@@ -1,12 +1,83 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <seakeep/waves/linear_field.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
 #include "check.hpp"
 
+#if defined(SEAKEEP_WAVES_MVEC)
+#include <immintrin.h>
+// glibc's vector math library (libmvec, x86_64 vector ABI, AVX2 variants): cos, sin and exp of four
+// doubles, within 4 ulp (the glibc manual's bound for its vector functions).
+extern "C" {
+__attribute__((target("avx2"))) __m256d _ZGVdN4v_cos(__m256d);
+__attribute__((target("avx2"))) __m256d _ZGVdN4v_sin(__m256d);
+__attribute__((target("avx2"))) __m256d _ZGVdN4v_exp(__m256d);
+}
+#endif
+
 namespace seakeep::waves::detail {
+
+namespace {
+
+#if defined(SEAKEEP_WAVES_MVEC)
+bool cpu_has_avx2() noexcept {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") != 0;
+}
+const bool avx2 = cpu_has_avx2();
+
+/// θ_i = k_i s − ω_i t + ε_i (the scalar expression, the same IEEE operations), then cos θ_i and,
+/// with sin_out, sin θ_i, four at a time over n (a multiple of 4) padded components.
+__attribute__((target("avx2"))) void phases_avx2(const double* k, const double* omega, const double* phase,
+                                                 std::size_t n, double s, double t, double* cos_out,
+                                                 double* sin_out) noexcept {
+  const __m256d vs = _mm256_set1_pd(s), vt = _mm256_set1_pd(t);
+  for (std::size_t i = 0; i < n; i += 4) {
+    const __m256d theta = _mm256_add_pd(
+        _mm256_sub_pd(_mm256_mul_pd(_mm256_loadu_pd(k + i), vs), _mm256_mul_pd(_mm256_loadu_pd(omega + i), vt)),
+        _mm256_loadu_pd(phase + i));
+    _mm256_storeu_pd(cos_out + i, _ZGVdN4v_cos(theta));
+    if (sin_out != nullptr) _mm256_storeu_pd(sin_out + i, _ZGVdN4v_sin(theta));
+  }
+}
+
+/// e^{f k_i z} for n (a multiple of 4) components.
+__attribute__((target("avx2"))) void exponentials_avx2(const double* k, std::size_t n, double f, double* out) noexcept {
+  const __m256d vf = _mm256_set1_pd(f);
+  for (std::size_t i = 0; i < n; i += 4) _mm256_storeu_pd(out + i, _ZGVdN4v_exp(_mm256_mul_pd(_mm256_loadu_pd(k + i), vf)));
+}
+#endif
+
+}  // namespace
+
+void LinearField::phases(std::size_t first, std::size_t n, double s, double t, double* cos_out,
+                         double* sin_out) const noexcept {
+#if defined(SEAKEEP_WAVES_MVEC)
+  if (vector_) {
+    phases_avx2(k_.data() + first, omega_.data() + first, phase_.data() + first, (n + 3) / 4 * 4, s, t, cos_out,
+                sin_out);
+    return;
+  }
+#endif
+  for (std::size_t i = 0; i < n; ++i) {
+    const double theta = k_[first + i] * s - omega_[first + i] * t + phase_[first + i];
+    cos_out[i] = std::cos(theta);
+    if (sin_out != nullptr) sin_out[i] = std::sin(theta);
+  }
+}
+
+void LinearField::exponentials(std::size_t first, std::size_t n, double f, double* out) const noexcept {
+#if defined(SEAKEEP_WAVES_MVEC)
+  if (vector_) {
+    exponentials_avx2(k_.data() + first, (n + 3) / 4 * 4, f, out);
+    return;
+  }
+#endif
+  for (std::size_t i = 0; i < n; ++i) out[i] = std::exp(k_[first + i] * f);
+}
 
 LinearField::LinearField(std::vector<WaveComponent> components, const LinearWaveOptions& options)
     : components_(std::move(components)), options_(options) {
@@ -44,12 +115,31 @@ LinearField::LinearField(std::vector<WaveComponent> components, const LinearWave
     }
     terms_.push_back(t);
   }
+  // The same k, ω, ε as arrays padded to a multiple of four with k = ω = ε = 0 (their cosines and
+  // exponentials are computed and never used).
+  const std::size_t padded = (terms_.size() + 3) / 4 * 4;
+  k_.assign(padded, 0.0);
+  omega_.assign(padded, 0.0);
+  phase_.assign(padded, 0.0);
+#if defined(SEAKEEP_WAVES_MVEC)
+  vector_ = avx2 && terms_.size() >= 4;
+#endif
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    k_[i] = terms_[i].k;
+    omega_[i] = terms_[i].omega;
+    phase_[i] = terms_[i].phase;
+  }
 }
 
 double LinearField::elevation(double x, double y, double t) const noexcept {
   const double s = x * cos_heading_ + y * sin_heading_;
   double eta = 0.0;
-  for (const Term& c : terms_) eta += c.amplitude * std::cos(c.k * s - c.omega * t + c.phase);
+  double cos_buf[block];
+  for (std::size_t first = 0; first < terms_.size(); first += block) {
+    const std::size_t n = std::min(block, terms_.size() - first);
+    phases(first, n, s, t, cos_buf, nullptr);
+    for (std::size_t i = 0; i < n; ++i) eta += terms_[first + i].amplitude * cos_buf[i];
+  }
   return eta;
 }
 
@@ -58,22 +148,17 @@ WaveState LinearField::evaluate(const Vec3& x, double t) const noexcept {
   const double s = x.x() * cos_heading_ + x.y() * sin_heading_;
   const double z = x.z();
   // The phases' cosines and sines are needed twice (η first, for the wet test and Wheeler's z');
-  // up to `buffered` components they are kept on the stack instead of being recomputed.
-  constexpr std::size_t buffered = 256;
-  double cos_buf[buffered];
-  double sin_buf[buffered];
-  const bool use_buffer = terms_.size() <= buffered;
+  // up to `block` components they are kept on the stack, beyond it recomputed block by block.
+  double cos_buf[block];
+  double sin_buf[block];
+  double e1_buf[block];
+  double e2_buf[block];
+  const bool one_block = terms_.size() <= block;
   double eta = 0.0;
-  if (use_buffer) {
-    for (std::size_t i = 0; i < terms_.size(); ++i) {
-      const Term& c = terms_[i];
-      const double theta = c.k * s - c.omega * t + c.phase;
-      cos_buf[i] = std::cos(theta);
-      sin_buf[i] = std::sin(theta);
-      eta += c.amplitude * cos_buf[i];
-    }
-  } else {
-    eta = elevation(x.x(), x.y(), t);
+  for (std::size_t first = 0; first < terms_.size(); first += block) {
+    const std::size_t n = std::min(block, terms_.size() - first);
+    phases(first, n, s, t, cos_buf, one_block ? sin_buf : nullptr);
+    for (std::size_t i = 0; i < n; ++i) eta += terms_[first + i].amplitude * cos_buf[i];
   }
   out.elevation = eta;
   const double rho = options_.density;
@@ -92,41 +177,40 @@ WaveState LinearField::evaluate(const Vec3& x, double t) const noexcept {
     ze = 0.0;
   }
   double u_h = 0.0, w = 0.0, du_h = 0.0, dw = 0.0, phi = 0.0, phi_t = 0.0;
-  for (std::size_t i = 0; i < terms_.size(); ++i) {
-    const Term& c = terms_[i];
-    double ct, st;
-    if (use_buffer) {
-      ct = cos_buf[i];
-      st = sin_buf[i];
-    } else {
-      const double theta = c.k * s - c.omega * t + c.phase;
-      ct = std::cos(theta);
-      st = std::sin(theta);
-    }
+  for (std::size_t first = 0; first < terms_.size(); first += block) {
+    const std::size_t n = std::min(block, terms_.size() - first);
+    if (!one_block) phases(first, n, s, t, cos_buf, sin_buf);
     // C = cosh k(z'+d)/cosh kd, S = sinh k(z'+d)/cosh kd, written with decaying exponentials only
     // so that large kd (and d = ∞) are exact: C = (e^{kz'} + e^{−k(z'+2d)})/(1 + e^{−2kd}).
-    double cz, sz;
-    const double e1 = std::exp(c.k * ze);
-    if (deep_) {
-      cz = e1;
-      sz = e1;
-    } else {
-      const double e2 = std::exp(-c.k * (ze + 2.0 * options_.depth));
-      cz = (e1 + e2) * c.inv_norm;
-      sz = (e1 - e2) * c.inv_norm;
+    exponentials(first, n, ze, e1_buf);
+    if (!deep_) exponentials(first, n, -(ze + 2.0 * options_.depth), e2_buf);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Term& c = terms_[first + i];
+      const double ct = cos_buf[i];
+      const double st = sin_buf[i];
+      double cz, sz;
+      const double e1 = e1_buf[i];
+      if (deep_) {
+        cz = e1;
+        sz = e1;
+      } else {
+        const double e2 = e2_buf[i];
+        cz = (e1 + e2) * c.inv_norm;
+        sz = (e1 - e2) * c.inv_norm;
+      }
+      if (extrapolate) {  // first-order Taylor continuation from z = 0: C' = k S, S' = k C
+        const double kz = c.k * z;
+        const double c0 = cz, s0 = sz;
+        cz = c0 + kz * s0;
+        sz = s0 + kz * c0;
+      }
+      u_h += c.a_u * cz * ct;
+      w += c.a_u * sz * st;
+      du_h += c.a_acc * cz * st;
+      dw -= c.a_acc * sz * ct;
+      phi += c.a_phi * cz * st;
+      phi_t -= c.a_g * cz * ct;
     }
-    if (extrapolate) {  // first-order Taylor continuation from z = 0: C' = k S, S' = k C
-      const double kz = c.k * z;
-      const double c0 = cz, s0 = sz;
-      cz = c0 + kz * s0;
-      sz = s0 + kz * c0;
-    }
-    u_h += c.a_u * cz * ct;
-    w += c.a_u * sz * st;
-    du_h += c.a_acc * cz * st;
-    dw -= c.a_acc * sz * ct;
-    phi += c.a_phi * cz * st;
-    phi_t -= c.a_g * cz * ct;
   }
   out.velocity = Vec3(u_h * cos_heading_, u_h * sin_heading_, w);
   out.acceleration = Vec3(du_h * cos_heading_, du_h * sin_heading_, dw);

@@ -168,3 +168,87 @@ TEST_CASE("irregular sea rejects bad input with a named value", "[waves][irregul
   comps[0].angular_frequency = 0.0;
   CHECK_THROWS_WITH(IrregularSea(comps, {}), Catch::Contains("angular frequency = 0"));
 }
+
+namespace {
+
+// The component sums of linear_field.cpp in long double with the C library's scalar functions: the
+// reference for the vectorised evaluation (glibc's libmvec where the CPU has AVX2).
+struct ReferenceState {
+  long double eta = 0, u_h = 0, w = 0, phi = 0, phi_t = 0, scale = 0;
+};
+
+ReferenceState reference_sum(const IrregularSea& sea, const Vec3& x, double t) {
+  const double heading = sea.heading(), depth = sea.depth(), g = sea.gravity();
+  const long double s = x.x() * std::cos(heading) + x.y() * std::sin(heading);
+  ReferenceState r;
+  for (const auto& c : sea.components()) {
+    r.eta += c.amplitude * std::cos(static_cast<long double>(c.wavenumber * s - c.angular_frequency * t + c.phase));
+  }
+  const bool deep = std::isinf(depth);
+  const long double ze = deep ? x.z() - r.eta : (x.z() - r.eta) * depth / (depth + r.eta);  // Wheeler
+  for (const auto& c : sea.components()) {
+    const long double theta = c.wavenumber * s - c.angular_frequency * t + c.phase;
+    const long double e1 = std::exp(c.wavenumber * ze);
+    const long double e2 = deep ? 0.0L : std::exp(-c.wavenumber * (ze + 2.0L * depth));
+    const long double norm = deep ? 1.0L : 1.0L + std::exp(-2.0L * c.wavenumber * depth);
+    const long double cz = (e1 + e2) / norm, sz = (e1 - e2) / norm;
+    const long double ag = c.amplitude * g;
+    r.u_h += ag * c.wavenumber / c.angular_frequency * cz * std::cos(theta);
+    r.w += ag * c.wavenumber / c.angular_frequency * sz * std::sin(theta);
+    r.phi += ag / c.angular_frequency * cz * std::sin(theta);
+    r.phi_t -= ag * cz * std::cos(theta);
+    r.scale += ag * cz * (1.0L + c.wavenumber / c.angular_frequency);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("irregular sea: the component sums equal a long-double scalar sum (the vectorised path)",
+          "[waves][irregular]") {
+  // 200 components (one block of the evaluation's buffers) and 300 (two blocks), deep and 40 m
+  // water, points in the water, near the surface and above it (dry); Wheeler stretching.
+  const IttcSpectrum ittc(5.0, 8.0);
+  for (int n : {200, 300}) {
+    for (double depth : {seakeep::waves::deep_water, 40.0}) {
+      IrregularSeaOptions o;
+      o.components = n;
+      o.seed = 2007;
+      o.wave.heading = pi;
+      o.wave.depth = depth;
+      const IrregularSea sea(ittc, o);
+      double worst_eta = 0.0, worst_kin = 0.0;
+      int wet = 0, dry = 0;
+      for (int i = 0; i < 400; ++i) {
+        const Vec3 x(-60.0 + 0.31 * i, 0.7 * std::sin(0.1 * i), -8.0 + 0.025 * i);
+        const double t = 12.3 + 0.71 * i;
+        const auto ref = reference_sum(sea, x, t);
+        const auto got = sea.evaluate(x, t);
+        const double amplitude_sum = [&] {
+          double a = 0.0;
+          for (const auto& c : sea.components()) a += c.amplitude;
+          return a;
+        }();
+        worst_eta = std::max(worst_eta, std::abs(got.elevation - static_cast<double>(ref.eta)) / amplitude_sum);
+        CHECK(std::abs(sea.elevation(x.x(), x.y(), t) - got.elevation) <= 1e-15 * amplitude_sum);
+        REQUIRE(got.wet == (x.z() <= got.elevation));
+        if (!got.wet) {
+          ++dry;
+          continue;
+        }
+        ++wet;
+        const double scale = static_cast<double>(ref.scale);
+        for (const auto& [a, b] : {std::pair{got.velocity.x(), -ref.u_h}, std::pair{got.velocity.z(), ref.w},
+                                   std::pair{got.potential, ref.phi}, std::pair{got.dphi_dt, ref.phi_t}}) {
+          worst_kin = std::max(worst_kin, std::abs(a - static_cast<double>(b)) / scale);
+        }
+      }
+      INFO(n << " components, depth " << depth << ": " << wet << " wet, " << dry << " dry points; worst η error "
+             << worst_eta << " of Σa, worst kinematics error " << worst_kin << " of Σ a g C (1 + k/ω)");
+      CHECK(wet > 100);
+      CHECK(dry > 20);
+      CHECK(worst_eta < 1e-14);
+      CHECK(worst_kin < 1e-14);
+    }
+  }
+}

@@ -2,6 +2,7 @@
 #pragma once
 /// A sum of long-crested linear wave components sharing heading, depth and stretching: the engine
 /// behind AiryWave (one component) and IrregularSea (many). Formulas in airy.hpp.
+#include <cstddef>
 #include <vector>
 
 #include <seakeep/core/constants.hpp>
@@ -29,7 +30,11 @@ struct WaveComponent {
 
 namespace detail {
 
-/// Precomputed coefficients of a set of linear components; evaluation allocates nothing.
+/// Precomputed coefficients of a set of linear components; evaluation allocates nothing. Where
+/// glibc's vector math library is available (x86_64 with AVX2, checked at run time), a field of four
+/// or more components (an irregular sea) takes its components' cosines, sines and exponentials four
+/// at a time from it (within 4 ulp of the scalar ones); the sums over the components are the same,
+/// in the same order. Fields of fewer components (a regular wave) use the scalar functions.
 class LinearField {
  public:
   LinearField() = default;
@@ -53,12 +58,22 @@ class LinearField {
     double a_g = 0.0;     // a g
     double inv_norm = 1.0;  // 1 / (1 + e^{−2kd}), 1 in deep water
   };
+  /// Components per block of the evaluation's stack buffers.
+  static constexpr std::size_t block = 256;
+  /// cos θ_i (and sin θ_i where sin_out is given) for components first … first + n − 1 at (s, t);
+  /// the buffers hold n rounded up to a multiple of four.
+  void phases(std::size_t first, std::size_t n, double s, double t, double* cos_out, double* sin_out) const noexcept;
+  /// e^{k_i f} for components first … first + n − 1 (buffer as for phases).
+  void exponentials(std::size_t first, std::size_t n, double f, double* out) const noexcept;
+
   std::vector<WaveComponent> components_;
   std::vector<Term> terms_;
+  std::vector<double> k_, omega_, phase_;  // k, ω, ε of the terms, padded to a multiple of four
   LinearWaveOptions options_;
   double cos_heading_ = 1.0;
   double sin_heading_ = 0.0;
   bool deep_ = true;
+  bool vector_ = false;  // the libmvec path (see the class comment)
 };
 
 }  // namespace detail
