@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <boost/math/tools/roots.hpp>
@@ -111,33 +112,52 @@ double station_parameter(double t, StationSpacing spacing) {
   return t;
 }
 
-/// The wetted interval [ua, ub] of the keel line v = 0 (the same on both sides).
-std::pair<double, double> wetted_keel_range(const Mesher& mesher, const HullSurface& hull) {
+/// The wetted interval [ua, ub] of the keel line v = 0 (the same on both sides). Where the keel line
+/// is wet in several pieces the longest is meshed if the others together span at most
+/// `max_dropped_keel` of u (below the resolution of any usable station spacing: e.g. the S175's stern
+/// keel wet over 0.9 m aft of a dry stretch); their extent goes to *dropped. Longer extra pieces are
+/// an error: seakeep meshes one wetted interval per hull.
+constexpr double max_dropped_keel = 0.01;
+
+std::pair<double, double> wetted_keel_range(const Mesher& mesher, const HullSurface& hull, double* dropped) {
   constexpr int samples = 400;
   std::vector<double> f(samples + 1);
   for (int i = 0; i <= samples; ++i) f[static_cast<std::size_t>(i)] = mesher.clearance(static_cast<double>(i) / samples, 0.0);
-  int first = -1;
-  int last = -1;
+  // The wet runs of samples, [first, last] each.
+  std::vector<std::pair<int, int>> runs;
   for (int i = 0; i <= samples; ++i) {
-    if (f[static_cast<std::size_t>(i)] < 0.0) {
-      if (first < 0) first = i;
-      last = i;
+    if (f[static_cast<std::size_t>(i)] >= 0.0) continue;
+    if (!runs.empty() && runs.back().second == i - 1) {
+      runs.back().second = i;
+    } else {
+      runs.emplace_back(i, i);
     }
   }
-  if (first < 0) {
+  if (runs.empty()) {
     throw Error(fmt::format(
         "{}: the hull is entirely above the cutting surface (its keel line is dry everywhere); "
         "check the draft, the heave offset or the wave elevation",
         hull.name()));
   }
-  for (int i = first; i <= last; ++i) {
-    if (f[static_cast<std::size_t>(i)] >= 0.0) {
-      throw Error(fmt::format(
-          "{}: the wetted keel line splits into several pieces (dry near u = {:.4f}); seakeep "
-          "meshes one wetted interval per hull; reduce the trim or the wave steepness",
-          hull.name(), static_cast<double>(i) / samples));
-    }
+  std::size_t main = 0;
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    if (runs[r].second - runs[r].first > runs[main].second - runs[main].first) main = r;
   }
+  // A piece of k wet samples spans at most (k + 1)/samples of u (to the dry samples beside it).
+  double other = 0.0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (r != main) other += static_cast<double>(runs[r].second - runs[r].first + 2) / samples;
+  }
+  if (other > max_dropped_keel) {
+    const int dry_sample = main > 0 ? runs[main - 1].second + 1 : runs[1].first - 1;  // beside the longest
+    throw Error(fmt::format(
+        "{}: the wetted keel line splits into several pieces (dry near u = {:.4f}; the pieces beside the "
+        "longest span {:.4f} of the length, more than the {:.2f} left unmeshed); seakeep meshes one wetted "
+        "interval per hull; reduce the trim or the wave steepness",
+        hull.name(), static_cast<double>(dry_sample) / samples, other, max_dropped_keel));
+  }
+  if (dropped != nullptr) *dropped = other;
+  const int first = runs[main].first, last = runs[main].second;
   double ua = 0.0;
   double ub = 1.0;
   if (first > 0) ua = mesher.keel_root(static_cast<double>(first - 1) / samples, static_cast<double>(first) / samples);
@@ -218,6 +238,7 @@ struct HalfMesh {
   std::vector<WaterlineSegment> waterline;
   double max_aspect_ratio = 0.0;
   bool deck_immersed = false;
+  double dropped_keel = 0.0;  // u extent of short wet keel pieces left unmeshed (wetted_keel_range)
   double worst_length = 0.0;  // of the worst panel: extent along u and along v
   double worst_girth = 0.0;
 };
@@ -300,10 +321,10 @@ HalfMesh mesh_half(const HullSurface& hull, const Mesher& mesher, const Panelisa
   SEAKEEP_VERIFY(options.panels_length >= 1 && options.panels_girth >= 1,
                  "panelisation: panels_length and panels_girth must be at least 1, got {} and {}",
                  options.panels_length, options.panels_girth);
-  const auto [ua, ub] = wetted_keel_range(mesher, hull);
+  HalfMesh out;
+  const auto [ua, ub] = wetted_keel_range(mesher, hull, &out.dropped_keel);
   const int nu = options.panels_length;
   std::vector<Station> stations(static_cast<std::size_t>(nu) + 1);
-  HalfMesh out;
   double max_girth = 0.0;
   std::vector<double> girth(stations.size());
   for (std::size_t k = 0; k < stations.size(); ++k) {
@@ -486,8 +507,10 @@ PanelMesh panelise_impl(const HullSurface& hull, const SurfaceElevation& eta, co
     double lu = 0.0;
     double lv = 0.0;
     bool deck = false;
+    double dropped = 0.0;
     for (const auto& h : halves) {
       deck = deck || h.deck_immersed;
+      dropped = std::max(dropped, h.dropped_keel);
       if (h.max_aspect_ratio > worst) {
         worst = h.max_aspect_ratio;
         lu = h.worst_length;
@@ -509,6 +532,7 @@ PanelMesh panelise_impl(const HullSurface& hull, const SurfaceElevation& eta, co
     if (info != nullptr) {
       info->deck_immersed = deck && !to_deck;
       info->max_aspect_ratio = worst;
+      info->dropped_keel_fraction = dropped;
       info->triangles = 0;
       for (Index p = 0; p < mesh.panel_count(); ++p) info->triangles += mesh.is_triangle(p) ? 1 : 0;
     }

@@ -192,6 +192,41 @@ TEST_CASE("A hull lifted out of the water is an error that says so", "[panelise]
   }
 }
 
+TEST_CASE("A keel line wet in pieces: a short end piece is left unmeshed and reported, a long one is an error",
+          "[panelise]") {
+  // The Wigley in calm water except for a 2 m trough below the keel starting `end` metres from the
+  // x = -L/2 end: the keel line is wet over [-L/2, -L/2 + end], dry over the trough, wet beyond.
+  const WigleyHull hull;
+  const double half_length = 0.5 * hull.particulars().length;
+  const double draft = hull.particulars().draft;
+  const auto surface = [&](double end) {
+    const double x0 = -half_length + end, x1 = x0 + 2.0;
+    return SurfaceElevation([=](double x, double) { return x > x0 && x < x1 ? -draft - 0.5 : 0.0; });
+  };
+  PanelisationInfo calm;
+  panelise_below(hull, calm_water(), Pose{}, {16, 4}, &calm);
+  CHECK(calm.dropped_keel_fraction == 0.0);
+
+  // 0.4 m of a 100 m keel (two of the 400 keel samples): meshed from the trough's far side.
+  PanelisationInfo info;
+  const PanelMesh mesh = panelise_below(hull, surface(0.4), Pose{}, {16, 4}, &info);
+  const double x_min = mesh.vertices.col(0).minCoeff();
+  INFO("mesh starts at x = " << x_min << " m; dropped fraction " << info.dropped_keel_fraction);
+  CHECK(std::abs(x_min - (-half_length + 2.4)) < 1e-6);
+  CHECK(info.dropped_keel_fraction > 0.004);
+  CHECK(info.dropped_keel_fraction <= 0.01);
+  CHECK(mesh.vertices.col(0).maxCoeff() == Approx(half_length).margin(1e-9));
+
+  // 3 m (3 % of the length) wet beyond the trough: the message names where and how much.
+  try {
+    panelise_below(hull, surface(3.0), Pose{}, {16, 4});
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK_THAT(e.what(), Catch::Contains("splits into several pieces"));
+    CHECK_THAT(e.what(), Catch::Contains("more than the 0.01 left unmeshed"));
+  }
+}
+
 TEST_CASE("Deck immersion is reported and the mesh stops at the deck edge", "[panelise]") {
   const WigleyHull hull;
   Vec6 xi = Vec6::Zero();

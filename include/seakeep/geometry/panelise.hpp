@@ -37,13 +37,18 @@ struct PanelisationInfo {
   bool deck_immersed = false;     ///< the cutting surface lies above the deck somewhere
   double max_aspect_ratio = 0.0;  ///< largest length/width ratio among the panels
   int triangles = 0;              ///< number of triangular panels
+  /// Fraction of the hull's u range over which the keel line is wet but left unmeshed: where it is
+  /// wet in several pieces, only the longest is meshed when the others span at most 1 % of u
+  /// together (e.g. a stern keel wet for a metre aft of a dry stretch); more is an error.
+  double dropped_keel_fraction = 0.0;
 };
 
 /// Meshes the part of `hull`, placed at `pose` (earth = pose(hull frame)), that lies below the
 /// cutting surface η. The mesh is in the earth frame, normals out of the body; its top edge lies
 /// on η (to 1e-12 m) and is returned as `PanelMesh::waterline`. Where η is above the deck the mesh
 /// stops at the deck edge and `info->deck_immersed` is set. Throws seakeep::Error when the hull
-/// is entirely dry.
+/// is entirely dry, or when its keel line is wet in pieces that span more than 1 % of u beside the
+/// longest (PanelisationInfo::dropped_keel_fraction).
 PanelMesh panelise_below(const HullSurface& hull, const SurfaceElevation& eta, const Pose& pose,
                          const PanelisationOptions& options, PanelisationInfo* info = nullptr);
 
