@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "run_case.hpp"
 
+#include "probe_rate.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -403,6 +405,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
   double previous_rw2 = std::numeric_limits<double>::quiet_NaN();
   double previous_t = 0.0;
   int nearest_panel = -1;
+  ProbeRate probe_rate;  // levels 3–4: rw2's ∂φ/∂t (probe_rate.hpp)
   const double h = 1e-4;
 
   // VTK: the force model's own wetted mesh with its panel values (write_vtk_step), and the incident
@@ -462,6 +465,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
     w.put(previous_rw2);
     w.put(previous_t);
     w.put(static_cast<std::int64_t>(nearest_panel));
+    probe_rate.save(w);
     for (const std::vector<double>& column : data) w.put(column);
     w.put(static_cast<std::int64_t>(collection.size()));
     for (const CollectionEntry& e : collection) {
@@ -509,6 +513,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
     previous_rw2 = in.get_double();
     previous_t = in.get_double();
     nearest_panel = static_cast<int>(in.get_int());
+    probe_rate.restore(in);
     for (std::vector<double>& column : data) column = in.get_doubles();
     const std::int64_t entries = in.get_int();
     for (std::int64_t e = 0; e < entries; ++e) {
@@ -640,7 +645,13 @@ int run_case(const RunArgs& args, std::ostream& log) {
           }
         }
       }
-      r.rw2 = -s.panel_potential->dphi_dt[nearest_panel] / c.g;
+      double dphi_dt = s.panel_potential->dphi_dt[nearest_panel];
+      if (c.level >= 3 && s.panel_potential->normals != nullptr) {
+        // Levels 3–4: φ fitted at a fixed point and differenced over the samples (probe_rate.hpp).
+        dphi_dt = probe_rate.update(cp, *s.panel_potential->normals, s.panel_potential->potential, nearest_panel,
+                                    s.t, dphi_dt);
+      }
+      r.rw2 = -dphi_dt / c.g;
       r.rvel2 = std::isnan(previous_rw2) || s.t <= previous_t ? 0.0 : (r.rw2 - previous_rw2) / (s.t - previous_t);
       previous_rw2 = r.rw2;
       previous_t = s.t;
