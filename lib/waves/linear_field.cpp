@@ -102,9 +102,6 @@ LinearField::LinearField(std::vector<WaveComponent> components, const LinearWave
     require_positive(owner, "component wavenumber", c.wavenumber, "rad/m");
     require_finite(owner, "component phase", c.phase, "rad");
     Term t;
-    t.k = c.wavenumber;
-    t.omega = c.angular_frequency;
-    t.phase = c.phase;
     t.amplitude = c.amplitude;
     t.a_phi = c.amplitude * g / c.angular_frequency;
     t.a_u = c.amplitude * g * c.wavenumber / c.angular_frequency;
@@ -114,33 +111,34 @@ LinearField::LinearField(std::vector<WaveComponent> components, const LinearWave
       t.inv_norm = 1.0 / (1.0 + std::exp(-2.0 * c.wavenumber * options.depth));
     }
     terms_.push_back(t);
+    k_.push_back(c.wavenumber);
+    omega_.push_back(c.angular_frequency);
+    phase_.push_back(c.phase);
   }
-  // The same k, ω, ε as arrays padded to a multiple of four with k = ω = ε = 0 (their cosines and
-  // exponentials are computed and never used).
+  // k, ω, ε padded to a multiple of four with k = ω = ε = 0 (their cosines and exponentials are
+  // computed and never used).
   const std::size_t padded = (terms_.size() + 3) / 4 * 4;
-  k_.assign(padded, 0.0);
-  omega_.assign(padded, 0.0);
-  phase_.assign(padded, 0.0);
+  k_.resize(padded, 0.0);
+  omega_.resize(padded, 0.0);
+  phase_.resize(padded, 0.0);
 #if defined(SEAKEEP_WAVES_MVEC)
   vector_ = avx2 && terms_.size() >= 4;
 #endif
-  for (std::size_t i = 0; i < terms_.size(); ++i) {
-    k_[i] = terms_[i].k;
-    omega_[i] = terms_[i].omega;
-    phase_[i] = terms_[i].phase;
-  }
 }
 
-double LinearField::elevation(double x, double y, double t) const noexcept {
-  const double s = x * cos_heading_ + y * sin_heading_;
+double LinearField::elevation_at(double s, double t, double* cos_buf, double* sin_buf) const noexcept {
   double eta = 0.0;
-  double cos_buf[block];
   for (std::size_t first = 0; first < terms_.size(); first += block) {
     const std::size_t n = std::min(block, terms_.size() - first);
-    phases(first, n, s, t, cos_buf, nullptr);
+    phases(first, n, s, t, cos_buf, sin_buf);
     for (std::size_t i = 0; i < n; ++i) eta += terms_[first + i].amplitude * cos_buf[i];
   }
   return eta;
+}
+
+double LinearField::elevation(double x, double y, double t) const noexcept {
+  double cos_buf[block];
+  return elevation_at(x * cos_heading_ + y * sin_heading_, t, cos_buf, nullptr);
 }
 
 WaveState LinearField::evaluate(const Vec3& x, double t) const noexcept {
@@ -154,12 +152,7 @@ WaveState LinearField::evaluate(const Vec3& x, double t) const noexcept {
   double e1_buf[block];
   double e2_buf[block];
   const bool one_block = terms_.size() <= block;
-  double eta = 0.0;
-  for (std::size_t first = 0; first < terms_.size(); first += block) {
-    const std::size_t n = std::min(block, terms_.size() - first);
-    phases(first, n, s, t, cos_buf, one_block ? sin_buf : nullptr);
-    for (std::size_t i = 0; i < n; ++i) eta += terms_[first + i].amplitude * cos_buf[i];
-  }
+  const double eta = elevation_at(s, t, cos_buf, one_block ? sin_buf : nullptr);
   out.elevation = eta;
   const double rho = options_.density;
   const double g = options_.gravity;
@@ -199,7 +192,7 @@ WaveState LinearField::evaluate(const Vec3& x, double t) const noexcept {
         sz = (e1 - e2) * c.inv_norm;
       }
       if (extrapolate) {  // first-order Taylor continuation from z = 0: C' = k S, S' = k C
-        const double kz = c.k * z;
+        const double kz = k_[first + i] * z;
         const double c0 = cz, s0 = sz;
         cz = c0 + kz * s0;
         sz = s0 + kz * c0;

@@ -50,8 +50,8 @@ class LinearField {
   [[nodiscard]] const std::vector<WaveComponent>& components() const noexcept { return components_; }
 
  private:
-  struct Term {
-    double k = 0.0, omega = 0.0, phase = 0.0, amplitude = 0.0;
+  struct Term {  // per component, beside its k, ω, ε in k_, omega_, phase_
+    double amplitude = 0.0;
     double a_phi = 0.0;   // a g / ω
     double a_u = 0.0;     // a g k / ω
     double a_acc = 0.0;   // a g k
@@ -63,6 +63,9 @@ class LinearField {
   /// cos θ_i (and sin θ_i where sin_out is given) for components first … first + n − 1 at (s, t);
   /// the buffers hold n rounded up to a multiple of four.
   void phases(std::size_t first, std::size_t n, double s, double t, double* cos_out, double* sin_out) const noexcept;
+  /// η at (s, t) (s = x cos β + y sin β), block by block through phases(); the buffers hold one
+  /// block, and after a single-block field its cosines (and sines where sin_buf is given).
+  double elevation_at(double s, double t, double* cos_buf, double* sin_buf) const noexcept;
   /// e^{k_i f} for components first … first + n − 1 (buffer as for phases).
   void exponentials(std::size_t first, std::size_t n, double f, double* out) const noexcept;
 
