@@ -207,6 +207,16 @@ Eigen::MatrixXd BodyNonlinearSolver::impulsive_gradient_x(const Eigen::MatrixXd&
   return rankine_.gradient_x * rankine_.solve(normal_velocity, Eigen::MatrixXd());
 }
 
+Points BodyNonlinearSolver::impulsive_gradient(const Eigen::VectorXd& normal_velocity) const {
+  SEAKEEP_VERIFY(surface_set_, "level 3: no wetted surface set");
+  const Eigen::VectorXd sigma = rankine_.solve(normal_velocity, Eigen::MatrixXd());
+  Points out(panels_.size(), 3);
+  out.col(0) = rankine_.gradient_x * sigma;
+  out.col(1) = rankine_.gradient_y * sigma;
+  out.col(2) = rankine_.gradient_z * sigma;
+  return out;
+}
+
 StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) {
   SEAKEEP_VERIFY(surface_set_, "level 3: step() before set_surface()");
   const Index n = panels_.size();
@@ -224,7 +234,7 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   auto start = Clock::now();
   Eigen::VectorXd memory_n = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd memory_phi = Eigen::VectorXd::Zero(n);
-  Eigen::VectorXd memory_x = Eigen::VectorXd::Zero(moving ? n : 0);
+  Points memory_gradient = Points::Zero(n, 3);  // ∇ of the memory sum of φ (x, y, z)
   const green::TransientKernelTable* table = options_.kernel_table;
   // The past surfaces taken and their weights (T_mem, the far-history blocks; all at 1 by default).
   // Beyond T_ref (when set) the terms go to the reference far history instead.
@@ -281,8 +291,9 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
         const bool pair = image != i;
         const Vec3 p = panels_.collocation.row(i).transpose();
         const Vec3 ni = panels_.normals.row(i).transpose();
-        double sum_n = 0.0, sum_p = 0.0, sum_x = 0.0;
-        double image_n = 0.0, image_p = 0.0, image_x = 0.0;  // i′'s sums
+        double sum_n = 0.0, sum_p = 0.0, sum_x = 0.0, sum_y = 0.0, sum_z = 0.0;
+        // i′'s sums (its ∂/∂y that of i with the sign changed: the image kernel's y offset is −dy)
+        double image_n = 0.0, image_p = 0.0, image_x = 0.0, image_y = 0.0, image_z = 0.0;
         for (Index t = 0; t < term_count; ++t) {
           const int m = terms[static_cast<std::size_t>(t)].first;
           const double factor = terms[static_cast<std::size_t>(t)].second;
@@ -314,7 +325,7 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
             if (adaptive && k < s.panels && dx * dx + dy * dy + z * z < s.near_distance2[k] &&
                 needs_adaptive(options_, s, k, p, shift)) {
               // A near pair: the kernel integrated over the past panel, not taken at its centroid.
-              double pn = 0.0, pp = 0.0, px = 0.0;
+              double pn = 0.0, pp = 0.0, px = 0.0, py = 0.0, pz = 0.0;
               extra += detail::adaptive_panel_rule(s.corners[static_cast<std::size_t>(k)], p, shift, resolution,
                                            [&](const Vec3& c, double w) {
                                              const double ex = p.x() - c.x() + shift, ey = p.y() - c.y();
@@ -323,17 +334,25 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
                                              const double dr = rr > 0.0 ? (ex * ni.x() + ey * ni.y()) / rr : 0.0;
                                              pn += w * (kk.dGft_dR * dr + kk.dGft_dZ * ni.z());
                                              pp += w * kk.Gf_t;
-                                             if (moving && rr > 0.0) px += w * kk.dGft_dR * ex / rr;
+                                             if (rr > 0.0) {
+                                               px += w * kk.dGft_dR * ex / rr;
+                                               py += w * kk.dGft_dR * ey / rr;
+                                             }
+                                             pz += w * kk.dGft_dZ;
                                            });
               const double d = factor * s.density[k];
               sum_n += d * pn;
               sum_p += d * pp;
               sum_x += d * px;
+              sum_y += d * py;
+              sum_z += d * pz;
               if (pair) {
                 const double d_image = factor * s.density[s.mirror[static_cast<std::size_t>(k)]];
                 image_n += d_image * pn;
                 image_p += d_image * pp;
                 image_x += d_image * px;
+                image_y -= d_image * py;
+                image_z += d_image * pz;
               }
               continue;
             }
@@ -353,28 +372,36 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
             const double dr_dn = r > 0.0 ? (dx * ni.x() + dy * ni.y()) / r : 0.0;
             sum_n += q * (kern.dGft_dR * dr_dn + kern.dGft_dZ * ni.z());
             sum_p += q * kern.Gf_t;
-            if (moving && r > 0.0) sum_x += q * kern.dGft_dR * dx / r;
+            if (r > 0.0) {  // the horizontal gradient ∂Gf_t/∂R (dx, dy)/R (zero on the axis)
+              sum_x += q * kern.dGft_dR * dx / r;
+              sum_y += q * kern.dGft_dR * dy / r;
+            }
+            sum_z += q * kern.dGft_dZ;
             if (pair) {
               const double q_image = factor * s.strength[s.mirror[static_cast<std::size_t>(k)]];
               image_n += q_image * (kern.dGft_dR * dr_dn + kern.dGft_dZ * ni.z());
               image_p += q_image * kern.Gf_t;
-              if (moving && r > 0.0) image_x += q_image * kern.dGft_dR * dx / r;
+              if (r > 0.0) {
+                image_x += q_image * kern.dGft_dR * dx / r;
+                image_y -= q_image * kern.dGft_dR * dy / r;
+              }
+              image_z += q_image * kern.dGft_dZ;
             }
           }
         }
         memory_n[i] = sum_n;
         memory_phi[i] = sum_p;
-        if (moving) memory_x[i] = sum_x;
+        memory_gradient.row(i) << sum_x, sum_y, sum_z;
         if (pair) {
           memory_n[image] = image_n;
           memory_phi[image] = image_p;
-          if (moving) memory_x[image] = image_x;
+          memory_gradient.row(image) << image_x, image_y, image_z;
         }
       }
     }
   }
   evaluations_ += evaluations + extra;
-  if (!reference_terms.empty()) add_reference_history(reference_terms, M, memory_n, memory_phi, memory_x);
+  if (!reference_terms.empty()) add_reference_history(reference_terms, M, memory_n, memory_phi, memory_gradient);
   timings_.coefficients += seconds_since(start);
 
   start = Clock::now();
@@ -386,7 +413,11 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   out.impulsive = rankine_.potential * sigma_v;
   out.memory = rankine_.potential * sigma_m + memory_phi;
   convolution_ = memory_phi;
-  if (moving) out.gradient_x = rankine_.gradient_x * sigma + memory_x;
+  out.gradient.resize(n, 3);
+  out.gradient.col(0) = rankine_.gradient_x * sigma + memory_gradient.col(0);
+  out.gradient.col(1) = rankine_.gradient_y * sigma + memory_gradient.col(1);
+  out.gradient.col(2) = rankine_.gradient_z * sigma + memory_gradient.col(2);
+  if (moving) out.gradient_x = out.gradient.col(0);
 
   // Keep σ^M with this step's geometry: panel centroids and, at speed, the waterline segments.
   PastSurface past = make_past_surface(panels_, options_, sigma, (M == 0 ? 0.5 : 1.0) * dt, M * dt);
@@ -502,7 +533,7 @@ const Eigen::MatrixXd& BodyNonlinearSolver::reference_coefficients(int lag) {
 
 void BodyNonlinearSolver::add_reference_history(const std::vector<std::pair<int, double>>& terms, int M,
                                                 Eigen::VectorXd& memory_n, Eigen::VectorXd& memory_phi,
-                                                Eigen::VectorXd& memory_x) {
+                                                Points& memory_gradient) {
   const Index nr = reference_.size();
   for (const auto& [m, factor] : terms) reference_coefficients(M - m);
   Eigen::MatrixXd values(nr, 7);
@@ -563,13 +594,12 @@ void BodyNonlinearSolver::add_reference_history(const std::vector<std::pair<int,
   values.rightCols(3) = reference_.collocation;
   const Eigen::MatrixXd carried =
       carry_to_points(reference_.collocation, reference_.normals, values, panels_.collocation, panels_.normals);
-  const bool moving = options_.speed != 0.0;
   for (Index i = 0; i < panels_.size(); ++i) {
     const Vec3 gradient = carried.block<1, 3>(i, 1).transpose();
     const Vec3 offset = panels_.collocation.row(i).transpose() - carried.block<1, 3>(i, 4).transpose();
     memory_phi[i] += carried(i, 0) + gradient.dot(offset);
     memory_n[i] += gradient.dot(panels_.normals.row(i).transpose());
-    if (moving) memory_x[i] += gradient.x();
+    memory_gradient.row(i) += gradient.transpose();
   }
 }
 

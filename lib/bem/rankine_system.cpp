@@ -292,6 +292,8 @@ RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenF
   sys.potential.resize(n, ns);
   sys.normal_derivative.resize(ns, ns);
   sys.gradient_x.resize(n, ns);
+  sys.gradient_y.resize(n, ns);
+  sys.gradient_z.resize(n, ns);
   sys.lid_scale = (1.0 / panels.lid_areas.array().sqrt()).matrix();
   // Field points and source panels with one global index (body, then lid): point i is the
   // collocation point of panel i.
@@ -346,11 +348,15 @@ RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenF
             sys.potential(i, j) = phi;
             sys.normal_derivative(i, j) = (i == j ? 0.5 : 0.0) - inv_4pi * gradient.dot(ni);
             sys.gradient_x(i, j) = (i == j ? 0.5 * ni.x() : 0.0) - inv_4pi * gradient.x();
+            sys.gradient_y(i, j) = (i == j ? 0.5 * ni.y() : 0.0) - inv_4pi * gradient.y();
+            sys.gradient_z(i, j) = (i == j ? 0.5 * ni.z() : 0.0) - inv_4pi * gradient.z();
             if (j_image != j) {
               const Index i_image = im[static_cast<std::size_t>(i)];
               sys.potential(i_image, j_image) = sys.potential(i, j);
               sys.normal_derivative(i_image, j_image) = sys.normal_derivative(i, j);
               sys.gradient_x(i_image, j_image) = sys.gradient_x(i, j);
+              sys.gradient_y(i_image, j_image) = -sys.gradient_y(i, j);  // ∂/∂y changes sign in the mirror
+              sys.gradient_z(i_image, j_image) = sys.gradient_z(i, j);
             }
           }
         }

@@ -343,6 +343,8 @@ int run_case(const RunArgs& args, std::ostream& log) {
   if (c.reference_lag) setup.reference_lag = *c.reference_lag;
   setup.carry_neighbours = c.carry_neighbours;
   setup.dry_points = c.dry_points == "continued" ? forces::DryPointRule::continued : forces::DryPointRule::zero;
+  setup.convective_term = c.convective_term;
+  setup.quadratic_pressure = c.quadratic_pressure;
   setup.dt = c.dt;
   setup.duration = c.duration;
   setup.free_dofs = c.free;
@@ -738,6 +740,8 @@ int run_case(const RunArgs& args, std::ostream& log) {
                seconds_or_null(c.memory_length), seconds_or_null(c.far_history_lag), c.far_history_stride);
     fmt::print(summary, "  \"reference_lag\": {},\n", seconds_or_null(c.reference_lag));
     fmt::print(summary, "  \"carry_neighbours\": {},\n", c.carry_neighbours);
+    fmt::print(summary, "  \"convective_term\": {},\n", c.convective_term ? "true" : "false");
+    fmt::print(summary, "  \"quadratic_pressure\": {},\n", c.quadratic_pressure ? "true" : "false");
   }
   std::vector<double> height(data[0].size());
   for (std::size_t i = 0; i < height.size(); ++i) height[i] = probe_height + data[7][i];  // probe above the water when > 0

@@ -211,6 +211,14 @@ Eigen::VectorXd BodyNonlinearForceModel::normal_velocity(const Points& x, const 
   return vn;
 }
 
+Points BodyNonlinearForceModel::point_velocities(const Points& x, const BodyState& state, const Vec3& g_now) {
+  const Vec3 v_g = state.velocity.head<3>();
+  const Vec3 omega = state.velocity.tail<3>();
+  Points v(x.rows(), 3);
+  for (Index i = 0; i < x.rows(); ++i) v.row(i) = (v_g + omega.cross(x.row(i).transpose() - g_now)).transpose();
+  return v;
+}
+
 Eigen::MatrixXd BodyNonlinearForceModel::known_rates(const BodyState& state) const {
   // Dv_n/Dt following a body point, less the acceleration term n·(a_G + α × r) (METHOD.md §5):
   // with Dn/Dt = Ω × n, Dr/Dt = Ω × r and the convective velocity U e_x + V of the point.
@@ -371,6 +379,29 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
     dx_memory = sp.gradient_x - solver_.impulsive_gradient_x(vn);
     force -= rho * speed_ * weights_.transpose() * dx_memory;
   }
+  const Points gradient_memory = sp.gradient - solver_.impulsive_gradient(vn);
+  const Points velocities = point_velocities(p.collocation, state, g_now_);
+  if (options_.convective_term) {
+    // The memory part of −ρ ∬ (V·∇φ) n dS, extrapolated over the step with the rest of the memory
+    // force (as −ρ U ∬ ∂φ_mem/∂x n dS is; a frame advancing at U − δ with the hull surging at δ
+    // then gives the towed hull's forces exactly, tests/forces/test_convective_term.cpp).
+    force -= rho * weights_.transpose() * (velocities.array() * gradient_memory.array()).rowwise().sum().matrix();
+  }
+  if (options_.quadratic_pressure) {
+    // −ρ (∇φ_I·∇φ + ½|∇φ|²) of eq. (15) at the accepted step (its force ρ ∬ (…) n dS, n out of the body).
+    const waves::IncidentWave* wave = o.wave.get();
+    Eigen::VectorXd q(n);
+    for (Index i = 0; i < n; ++i) {
+      const Vec3 grad = sp.gradient.row(i).transpose();
+      double v = 0.5 * grad.squaredNorm();
+      if (wave) {
+        const Vec3 x = p.collocation.row(i).transpose();
+        v += wave->velocity(Vec3(x.x() + speed_ * state.t, x.y(), x.z()), state.t).dot(grad);
+      }
+      q[i] = v;
+    }
+    force += rho * weights_.transpose() * q;
+  }
   memory_force_.push_back(force);
   if (previous_.size() == 2) previous_.erase(previous_.begin());
   previous_.push_back(std::move(now));
@@ -384,6 +415,10 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
   const Eigen::MatrixXd known = known_rates(state);
   dphi_dt_known_ = rate + solver_.impulsive_potential(known.col(0) + known.col(1));
   if (speed_ != 0.0) dphi_dt_known_ -= speed_ * sp.gradient_x;
+  if (options_.convective_term) {
+    // −V·∇φ of eq. (20) in the panels' ∂φ/∂t (the pressure output), at the accepted state.
+    dphi_dt_known_ -= (velocities.array() * sp.gradient.array()).rowwise().sum().matrix();
+  }
   panel_.dphi_dt = dphi_dt_known_;
   ++profile_.accepts;
   profile_.carry += seconds_since(start);
@@ -421,9 +456,15 @@ ForceBreakdown BodyNonlinearForceModel::evaluate(const BodyState& state) const {
   const Eigen::MatrixXd dphi = solver_.impulsive_potential(known);
   if (o.wave) out.diffraction_impulsive = o.rho * weights_.transpose() * dphi.col(0);
   out.forward_speed = o.rho * weights_.transpose() * dphi.col(1);
-  if (speed_ != 0.0) {
-    const Eigen::VectorXd vn = normal_velocity(body_.collocation, body_.normals, state, g_now_);
-    out.forward_speed -= o.rho * speed_ * weights_.transpose() * solver_.impulsive_gradient_x(vn);
+  Eigen::VectorXd vn;
+  if (speed_ != 0.0 || options_.convective_term) vn = normal_velocity(body_.collocation, body_.normals, state, g_now_);
+  if (speed_ != 0.0) out.forward_speed -= o.rho * speed_ * weights_.transpose() * solver_.impulsive_gradient_x(vn);
+  if (options_.convective_term) {
+    // The impulsive part of −ρ ∬ (V·∇φ) n dS at the stage (its memory part is in `memory`).
+    const Points gradient = solver_.impulsive_gradient(vn);
+    const Points v = point_velocities(body_.collocation, state, g_now_);
+    const Eigen::VectorXd v_grad = (v.array() * gradient.array()).rowwise().sum().matrix();
+    out.convective = -o.rho * weights_.transpose() * v_grad;
   }
   out.memory = memory_force(state.t);
   evaluate_seconds_ += seconds_since(start);
@@ -474,6 +515,8 @@ void BodyNonlinearForceModel::save_state(StateWriter& out) const {
   out.put(static_cast<std::int64_t>(options_.carry_neighbours));
   out.put(static_cast<std::int64_t>(options_.common.memory_extrapolation));
   out.put(options_.mapping_max_turn_deg);
+  out.put(static_cast<std::int64_t>(options_.convective_term));
+  out.put(static_cast<std::int64_t>(options_.quadratic_pressure));
   out.put(memory_force_);
   Eigen::MatrixXd records(record_fields, static_cast<Index>(meshes_.size()));
   for (std::size_t k = 0; k < meshes_.size(); ++k) records.col(static_cast<Index>(k)) = record_column(meshes_[k]);
@@ -528,6 +571,8 @@ void BodyNonlinearForceModel::restore_state(StateReader& in) {
   in.expect("carry neighbours", static_cast<std::int64_t>(options_.carry_neighbours));
   in.expect("memory extrapolation order", static_cast<std::int64_t>(options_.common.memory_extrapolation));
   in.expect("level-4 mapping turn limit", options_.mapping_max_turn_deg);
+  in.expect("convective term (0 off, 1 on)", static_cast<std::int64_t>(options_.convective_term));
+  in.expect("quadratic pressure (0 off, 1 on)", static_cast<std::int64_t>(options_.quadratic_pressure));
   std::vector<Vec6> force = in.get_vec6s("the memory forces");
   if (force.empty() || force.size() > static_cast<std::size_t>(options_.common.steps) + 1) {
     throw CheckpointError(fmt::format("{}: {} accepted steps do not fit a level-3 run of {} steps", in.what(), force.size(),

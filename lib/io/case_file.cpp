@@ -106,6 +106,10 @@ const std::vector<CaseKey>& case_keys() {
        "least number of neighbours of the local linear fit that carries φ to the next step's body-fixed points for ∂φ/∂t (METHOD.md §5); the fit adds the next-nearest where these lie along one line, e.g. one station (docs/validation.md, \"the carry's spread rule\")"},
       {"nonlinear", "dry_points", "string", "", "\"zero\"", "", "zero, continued",
        "φ at a body point dry at an earlier step in ∂φ/∂t: zero (the paper's φ = 0, METHOD.md §5) or continued (that step's φ carried there; docs/validation.md, fig06 at levels 3–4)"},
+      {"nonlinear", "convective_term", "boolean", "", "true", "", "true, false",
+       "the convective term −V·∇φ of eq. (20) in ∂φ/∂t at a panel moving with the hull (METHOD.md §5); false leaves it out, as seakeep did before 2026-12-22 (docs/validation.md, \"The convective term\")"},
+      {"nonlinear", "quadratic_pressure", "boolean", "", "false", "", "true, false",
+       "the disturbance's share of the quadratic Bernoulli term of eq. (15), ∇φ_I·∇φ + ½ ∇φ·∇φ, at levels 3–4 (METHOD.md §5: the paper keeps it); false: the linearised pressure (docs/validation.md, \"The convective term\")"},
   };
   return keys;
 }
@@ -394,6 +398,8 @@ Case interpret(toml::table& root, const std::string& source, const std::vector<s
     c.carry_neighbours = static_cast<int>(*v);
   }
   if (auto v = r.string("nonlinear", "dry_points", {"zero", "continued"})) c.dry_points = *v;
+  if (auto v = r.boolean("nonlinear", "convective_term")) c.convective_term = *v;
+  if (auto v = r.boolean("nonlinear", "quadratic_pressure")) c.quadratic_pressure = *v;
   return c;
 }
 

@@ -207,6 +207,8 @@ Prepared prepare(const SimulationSetup& s) {
     o3.far_history_stride = s.far_history_stride;
     o3.carry_neighbours = s.carry_neighbours;
     o3.dry_points = s.dry_points;
+    o3.convective_term = s.convective_term;
+    o3.quadratic_pressure = s.quadratic_pressure;
     o3.near_adaptive = s.near_adaptive;
     auto model = std::make_unique<forces::BodyNonlinearForceModel>(o3);
     p.level3 = model.get();

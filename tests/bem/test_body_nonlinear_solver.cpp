@@ -313,6 +313,15 @@ TEST_CASE("assemble_rankine with the mirror symmetry: the same matrices to round
   CHECK(rel(paired.potential, all.potential) <= 1e-13);
   CHECK(rel(paired.normal_derivative, all.normal_derivative) <= 1e-13);
   CHECK(rel(paired.gradient_x, all.gradient_x) <= 1e-13);
+  CHECK(rel(paired.gradient_y, all.gradient_y) <= 1e-13);  // the image's ∂/∂y with its sign changed
+  CHECK(rel(paired.gradient_z, all.gradient_z) <= 1e-13);
+  // n · (D_x, D_y, D_z) is the normal-derivative matrix A, the self jump ½ included.
+  Eigen::MatrixXd normal = all.gradient_x;
+  for (Index i = 0; i < sym.size(); ++i) {
+    normal.row(i) = sym.normals(i, 0) * all.gradient_x.row(i) + sym.normals(i, 1) * all.gradient_y.row(i) +
+                    sym.normals(i, 2) * all.gradient_z.row(i);
+  }
+  CHECK(rel(normal, all.normal_derivative) <= 1e-13);
   CHECK(paired.potential != all.potential);  // the image columns were filled, not asked for
   const Eigen::VectorXd v = sym.normals.col(2);
   CHECK(rel(paired.solve(v, Eigen::MatrixXd()), all.solve(v, Eigen::MatrixXd())) <= 1e-12);

@@ -12,6 +12,7 @@
 // evaluation (the exact speed-up of the same issue) gives evaluate()'s numbers bit for bit.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -38,6 +39,12 @@ const green::TransientKernelTable& table() {
 struct Run {
   Eigen::VectorXd heave, pitch;  ///< Σ φ n_z a and Σ φ (z n_x − x n_z) a per step (φ = P σ + memory)
   Eigen::VectorXd sway;          ///< Σ φ n_y a per step (the part of φ odd in y)
+  /// Σ ∂φ/∂y a and Σ ∂φ/∂z a per step (StepPotential::gradient; the first vanishes on symmetric flow)
+  Eigen::VectorXd gradient_y, gradient_z;
+  /// The largest |n·∇φ − v_n| of the run over the largest |v_n| (the body condition, which the
+  /// gradient must meet to rounding: A's body rows are n·(D_x, D_y, D_z) and the memory sum's ∂/∂n
+  /// is n · its gradient)
+  double normal_residual = 0.0;
   std::size_t evaluations = 0;
 };
 
@@ -72,6 +79,8 @@ Run run(double speed, double memory_length, int steps, double dt,
   out.heave.resize(steps + 1);
   out.pitch.resize(steps + 1);
   out.sway.resize(steps + 1);
+  out.gradient_y.resize(steps + 1);
+  out.gradient_z.resize(steps + 1);
   for (int m = 0; m <= steps; ++m) {
     const double t = m * dt;
     // The pose scaled, the body condition not: at scale 0 the oscillation's velocities on the hull at rest.
@@ -101,6 +110,10 @@ Run run(double speed, double memory_length, int steps, double dt,
     out.heave[m] = h;
     out.pitch[m] = q;
     out.sway[m] = y;
+    out.gradient_y[m] = (s.gradient.col(1).array() * p.areas.array()).sum();
+    out.gradient_z[m] = (s.gradient.col(2).array() * p.areas.array()).sum();
+    const Eigen::VectorXd normal = (s.gradient.array() * p.normals.array()).rowwise().sum().matrix();
+    out.normal_residual = std::max(out.normal_residual, (normal - vn).cwiseAbs().maxCoeff() / vn.cwiseAbs().maxCoeff());
   }
   out.evaluations = solver.kernel_evaluations();
   return out;
@@ -446,6 +459,17 @@ TEST_CASE("Mirror symmetry: a symmetric run takes half the kernels for the same 
   CHECK(2 * swayed_mirror.evaluations == swayed.evaluations);
   CHECK((swayed.sway - swayed_mirror.sway).cwiseAbs().maxCoeff() <= 1e-12 * scale_s);
   CHECK((swayed.heave - swayed_mirror.heave).cwiseAbs().maxCoeff() <= 1e-12 * scale_h);
+  // The whole gradient (the −V·∇φ of eq. 20 at levels 3–4): the images' ∂/∂y with its sign changed.
+  const double scale_gy = swayed.gradient_y.cwiseAbs().maxCoeff(), scale_gz = swayed.gradient_z.cwiseAbs().maxCoeff();
+  INFO("gradient sums: relative differences y " << (swayed.gradient_y - swayed_mirror.gradient_y).cwiseAbs().maxCoeff() / scale_gy
+                                                << ", z " << (swayed.gradient_z - swayed_mirror.gradient_z).cwiseAbs().maxCoeff() / scale_gz
+                                                << "; n·∇φ − v_n " << swayed.normal_residual << ", "
+                                                << swayed_mirror.normal_residual);
+  CHECK(scale_gy > 0.0);
+  CHECK((swayed.gradient_y - swayed_mirror.gradient_y).cwiseAbs().maxCoeff() <= 1e-12 * scale_gy);
+  CHECK((swayed.gradient_z - swayed_mirror.gradient_z).cwiseAbs().maxCoeff() <= 1e-12 * scale_gz);
+  CHECK(direct.gradient_y.cwiseAbs().maxCoeff() <= 1e-12 * scale_gy);  // no sway: ∂φ/∂y odd in y
+  for (const Run* r : {&direct, &mirrored, &swayed, &swayed_mirror}) CHECK(r->normal_residual <= 1e-11);
   // The same with the reference far history beyond 4 s: its coefficient rows are kept for one point
   // of each pair on the symmetric reference surface, the images' sums against the image strengths.
   const Run ref_swayed = run(speed, inf, steps, dt, inf, 3, 4.0, 1.0, true, false, 0.0, 0.5);
@@ -455,6 +479,9 @@ TEST_CASE("Mirror symmetry: a symmetric run takes half the kernels for the same 
   CHECK(ref_swayed_mirror.evaluations < ref_swayed.evaluations);
   CHECK((ref_swayed.sway - ref_swayed_mirror.sway).cwiseAbs().maxCoeff() <= 1e-12 * scale_s);
   CHECK((ref_swayed.heave - ref_swayed_mirror.heave).cwiseAbs().maxCoeff() <= 1e-12 * scale_h);
+  CHECK((ref_swayed.gradient_y - ref_swayed_mirror.gradient_y).cwiseAbs().maxCoeff() <= 1e-12 * scale_gy);
+  CHECK(ref_swayed.normal_residual <= 1e-11);
+  CHECK(ref_swayed_mirror.normal_residual <= 1e-11);
   // Rolled: after the first step no surface is symmetric and every pair is evaluated (only the first
   // step's Rankine system, upright, is assembled from mirrored columns).
   const Run rolled = run(speed, inf, steps, dt, inf, 3, inf, 1.0, true, true, 0.02);

@@ -342,7 +342,7 @@ TEST_CASE("timeseries.csv and summary.json are what docs/outputs.md says", "[cli
   for (const auto& k : documented("summary.json")) documented_top.insert(k);
   documented_top.erase("wetted_meshes");  // levels 3-4 only (the run below is level 1)
   documented_top.erase("level_profile");   // levels 3-4 only
-  for (const char* k : {"memory_length", "far_history_lag", "far_history_stride", "reference_lag", "carry_neighbours"}) documented_top.erase(k);  // levels 3-4 only
+  for (const char* k : {"memory_length", "far_history_lag", "far_history_stride", "reference_lag", "carry_neighbours", "convective_term", "quadratic_pressure"}) documented_top.erase(k);  // levels 3-4 only
   std::set<std::string> documented_regular;
   for (const auto& k : documented("Response entries, regular waves")) documented_regular.insert(k);
   CHECK(top == documented_top);

@@ -41,7 +41,7 @@ std::string level3_series(const std::string& name, const std::string& extra, std
 
 }  // namespace
 
-TEST_CASE("case file [nonlinear]: memory length, far-history coarsening and dry-point rule reach the level-3 run", "[cli][level3][heavy]") {
+TEST_CASE("case file [nonlinear]: memory length, far-history coarsening, dry-point rule and pressure terms reach the level-3 run", "[cli][level3][heavy]") {
   const std::string direct = level3_series("direct", "");
   std::string whole, on;
   CHECK(level3_series("whole", "--set nonlinear.memory_length=8", &whole) == direct);
@@ -67,6 +67,15 @@ TEST_CASE("case file [nonlinear]: memory length, far-history coarsening and dry-
   CHECK(level3_series("carry6", "--set nonlinear.carry_neighbours=6") == direct);
   CHECK(level3_series("carry12", "--set nonlinear.carry_neighbours=12", &wide) != direct);
   CHECK(wide.find("\"carry_neighbours\": 12,") != std::string::npos);
+  // The convective term of eq. (20) (on by default) and the quadratic pressure of eq. (15) (off).
+  std::string convective_off, quadratic_on;
+  CHECK(level3_series("convective_on", "--set nonlinear.convective_term=true") == direct);
+  CHECK(level3_series("convective_off", "--set nonlinear.convective_term=false", &convective_off) != direct);
+  CHECK(convective_off.find("\"convective_term\": false,") != std::string::npos);
+  CHECK(whole.find("\"convective_term\": true,") != std::string::npos);
+  CHECK(whole.find("\"quadratic_pressure\": false,") != std::string::npos);
+  CHECK(level3_series("quadratic_on", "--set nonlinear.quadratic_pressure=true", &quadratic_on) != direct);
+  CHECK(quadratic_on.find("\"quadratic_pressure\": true,") != std::string::npos);
   const std::string steep = level3_series("steep", "--set wave.steepness=0.12");
   CHECK(level3_series("steep_zero", "--set wave.steepness=0.12 --set 'nonlinear.dry_points=\"zero\"'") == steep);
   CHECK(level3_series("steep_continued", "--set wave.steepness=0.12 --set 'nonlinear.dry_points=\"continued\"'") != steep);

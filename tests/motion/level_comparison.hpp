@@ -58,6 +58,7 @@ struct RunSpec {
   int periods = 3;
   int fk_subdivision = 4;
   bool steady = true;  ///< the steady disturbance U n'_x at speed (level 1's steady_disturbance)
+  bool convective = true;  ///< levels 3–4: the −V·∇φ of eq. (20) (SimulationSetup::convective_term)
 };
 
 /// The Wigley hull in head waves λ/L 1.2 of steepness ka (0: calm water, the same Δt), Δt = T_e/steps.
@@ -74,6 +75,7 @@ inline Run wigley_run(forces::Level level, double ka, const RunSpec& spec) {
   s.level = level;
   s.speed = speed;
   s.steady_disturbance = spec.steady;
+  s.convective_term = spec.convective;
   s.wetted_mesh = {spec.panels_length, spec.panels_girth};
   s.fk_mesh = {spec.panels_length, 2 * spec.panels_girth};
   s.fk_subdivision = spec.fk_subdivision;

@@ -160,13 +160,18 @@ class BodyNonlinearSolver {
   /// Advances to t_M (M = steps_taken()) with the body condition v_n = ∂φ/∂n on the current panels
   /// (n out of the body): A σ^M = v_n − Σ_{m<M} Σ_j C_n σ^m_j (eq. 19, the memory sum over the past
   /// surfaces), φ^M = P σ^M + Σ_{m<M} Σ_j C_φ σ^m_j (eq. 17), ∂φ/∂x likewise at speed; then keeps
-  /// σ^M with this step's panel geometry. StepPotential::impulsive = P A⁻¹ v_n, memory = the rest.
+  /// σ^M with this step's panel geometry. StepPotential::impulsive = P A⁻¹ v_n, memory = the rest;
+  /// StepPotential::gradient the whole ∇φ (its Rankine part by D_x, D_y, D_z, its memory part from
+  /// the kernels' gradients), at any speed.
   StepPotential step(const Eigen::VectorXd& normal_velocity);
 
   /// P A⁻¹ v on the current mesh (columns: right-hand sides).
   [[nodiscard]] Eigen::MatrixXd impulsive_potential(const Eigen::MatrixXd& normal_velocity) const;
   /// D_x A⁻¹ v on the current mesh: ∂/∂x of the impulsive response (fluid side).
   [[nodiscard]] Eigen::MatrixXd impulsive_gradient_x(const Eigen::MatrixXd& normal_velocity) const;
+  /// (D_x, D_y, D_z) A⁻¹ v on the current mesh for one right-hand side: the whole ∇ of the impulsive
+  /// response (fluid side), N × 3.
+  [[nodiscard]] Points impulsive_gradient(const Eigen::VectorXd& normal_velocity) const;
 
   /// Collocation data of the current wetted mesh (that of the last set_surface()).
   [[nodiscard]] const BemPanels& panels() const noexcept { return panels_; }
@@ -222,7 +227,7 @@ class BodyNonlinearSolver {
   std::vector<char> reference_counted_;
   /// The memory sums of the reference terms at the current points (adds to the three vectors).
   void add_reference_history(const std::vector<std::pair<int, double>>& terms, int M, Eigen::VectorXd& memory_n,
-                             Eigen::VectorXd& memory_phi, Eigen::VectorXd& memory_x);
+                             Eigen::VectorXd& memory_phi, Points& memory_gradient);
   /// The reference coefficients at `lag` steps (computed on first use).
   const Eigen::MatrixXd& reference_coefficients(int lag);
   Eigen::VectorXd convolution_;

@@ -102,6 +102,10 @@ struct RankineSystem {
   /// D_x (N × sources): ∂φ/∂x on the body from the fluid side, the x component of the gradient of
   /// the Rankine part, self jump σ_i n_x/2 included (for the −U ∂φ/∂x pressure term at speed).
   Eigen::MatrixXd gradient_x;
+  /// D_y, D_z (N × sources): the y and z components likewise (self jump σ_i n_y/2, σ_i n_z/2), for
+  /// the whole ∇φ on the body at levels 3–4 (the −V·∇φ of eq. 20; n·(D_x, D_y, D_z) is A's body rows).
+  Eigen::MatrixXd gradient_y;
+  Eigen::MatrixXd gradient_z;  ///< D_z (N × sources), as D_y above
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;  ///< factorisation of A, reused for every right-hand side
   Eigen::VectorXd lid_scale;          ///< row scale of the lid rows (N_lid)
   /// Reciprocal condition estimate of A; tiny values flag an (almost) singular system.

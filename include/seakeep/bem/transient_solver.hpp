@@ -26,6 +26,9 @@ struct StepPotential {
   /// ∂φ/∂x on the body panels (fluid side), only at forward speed (empty at U = 0): the earth-frame
   /// ∂φ/∂t at a moving panel is dφ/dt (following the panel) − U ∂φ/∂x.
   Eigen::VectorXd gradient_x;
+  /// The whole ∇φ on the body panels (fluid side), N × 3, from the level-3 solver only (empty from
+  /// TransientSolver): for the −V·∇φ of eq. (20) at a panel that moves with the body.
+  Points gradient;
 };
 
 /// Level-1 transient solver for one fixed mesh; owns its Rankine factorisation and history. On

@@ -89,6 +89,19 @@ struct BodyNonlinearModelOptions {
   DryPointRule dry_points = DryPointRule::zero;
   /// Level 4 (body exact): mesh below the incident surface η_I and solve on the mapped panels.
   bool body_exact = false;
+  /// The convective term −V·∇φ of eq. (20) (ForceBreakdown::convective): ∂φ/∂t at a panel moving
+  /// with the hull at V (ship frame) is Dφ/Dt − U ∂φ/∂x − V·∇φ. First order in the motion wherever
+  /// ∇φ has a steady part (the steady disturbance U n'_x at speed moves with the hull, so its Dφ/Dt
+  /// vanishes and −V·∇φ is its whole ∂φ/∂t at a point fixed in the ship frame); second order at zero
+  /// speed. true (default, METHOD.md §5); false: the term left out (seakeep before 2026-12-22).
+  bool convective_term = true;
+  /// The disturbance's share of the quadratic pressure term of eq. (15), −ρ (∇φ_I·∇φ + ½|∇φ|²), φ
+  /// the disturbance (steady, radiation, diffraction) and φ_I the incident wave at the panel
+  /// centres (the incident wave's own ½|∇φ_I|² stays out, as at level 2's Froude–Krylov). At speed
+  /// it holds the steady flow's ½|∇φ_s|² (the double-body suction) and the first-order products
+  /// ∇φ_s·∇φ_I and ∇φ_s·∇φ_u. Taken at each accepted step into the memory force and extrapolated over
+  /// the step with it. false (default): left out, the linearised Bernoulli pressure.
+  bool quadratic_pressure = false;
   /// Level 4: the run stops (BodyExactBreakdown) when a mapped panel's normal makes more than this
   /// angle with its original panel's [deg] (180: inversion only). The mapping shears each panel by
   /// the change of η_I across it; the mapped panel turns by about atan(|∇η_I| · its height / its
@@ -155,7 +168,7 @@ struct BodyNonlinearProfile {
 /// the rotated normals carrying the level-1 m-terms exactly (U n_x = U n'_x + U (n_x − n'_x),
 /// steady disturbance and m-terms, each switchable as at level 1). The hydrodynamic force is
 /// ρ ∬ ∂φ/∂t n dS over the mesh of the last accepted step, moments about the displaced G, with
-/// (eq. 20) ∂φ/∂t = Dφ/Dt − U ∂φ/∂x at a panel moving with the hull, and Dφ/Dt split so that the
+/// (eq. 20) ∂φ/∂t = Dφ/Dt − U ∂φ/∂x − V·∇φ at a panel moving with the hull, and Dφ/Dt split so that the
 /// acceleration stays on the left (METHOD.md §5, Decision): with φ = φ_mem + Q v_n, Q = P A⁻¹ of
 /// the current mesh,
 ///   Dφ/Dt = [BDF of φ at body-fixed points − Q · BDF of v_n at the same points]   (memory)
@@ -174,8 +187,13 @@ struct BodyNonlinearProfile {
 /// map to z = 0 (panel for panel), v_n, the modes, A∞ and the pressures on the original panels; an
 /// earlier step's φ is evaluated at the body-fixed points mapped by that step's own η_I (dry above η_I).
 /// The ∂/∂x of the speed terms is the mapped solution's (the map's ∂η_I/∂x ∂/∂z correction is not applied).
-/// Not included (second order, left for later): −V·∇φ of the body's own velocity in eq. (20) and
-/// the quadratic ½|∇φ|² of eq. (15); the waterline line integral sees the stream U only.
+/// The convective −V·∇φ of eq. (20) (options.convective_term, on by default) at stage times:
+/// its memory part −ρ ∬ (V·∇φ_mem) n dS at each accept (∇φ_mem the step's ∇φ less the impulsive
+/// (D_x, D_y, D_z) A⁻¹ v_n, V = v_G + Ω × (x − G) of the accepted state) goes into the memory force
+/// and is extrapolated over the step with it (as the memory part of −U ∂φ/∂x is); its impulsive part
+/// −ρ ∬ (V·(D_x, D_y, D_z) A⁻¹ v_n) n dS is exact at the stage (ForceBreakdown::convective).
+/// The quadratic term of eq. (15) is optional (options.quadratic_pressure, off by default); the
+/// waterline line integral sees the stream U only.
 /// The forward_speed entry of ForceBreakdown holds, at level 3, also the rotation-of-normal terms
 /// above (non-zero at zero speed when Ω ≠ 0).
 class BodyNonlinearForceModel final : public ForceModel {
@@ -237,6 +255,8 @@ class BodyNonlinearForceModel final : public ForceModel {
   /// v_n at points x (ship frame) with normals n for a state, moments about g_now.
   [[nodiscard]] Eigen::VectorXd normal_velocity(const Points& x, const Points& n, const BodyState& state,
                                                 const Vec3& g_now) const;
+  /// The velocity v_G + Ω × (x − g_now) of the body at points x (ship frame), N × 3.
+  [[nodiscard]] static Points point_velocities(const Points& x, const BodyState& state, const Vec3& g_now);
   /// The non-acceleration terms of Dv_n/Dt at the current panels: incident (column 0) and the
   /// rotation of the normals (column 1), for a state.
   [[nodiscard]] Eigen::MatrixXd known_rates(const BodyState& state) const;

@@ -63,15 +63,20 @@ struct ForceBreakdown {
   /// Diffraction, impulsive part: −ρ ∬ ∂φ∞_D/∂t n dS with ∂φ∞_D/∂t = −P A⁻¹ (∂u_I/∂t · n), exact.
   Vec6 diffraction_impulsive = Vec6::Zero();
   /// Radiation + diffraction memory part: ρ ∬ ∂φ_mem/∂t n dS (backward difference in time), and at
-  /// forward speed U also −ρ U ∬ ∂φ_mem/∂x n dS.
+  /// forward speed U also −ρ U ∬ ∂φ_mem/∂x n dS; at levels 3–4 also −ρ ∬ (V·∇φ_mem) n dS (eq. 20).
   Vec6 memory = Vec6::Zero();
   /// Forward speed, impulsive part: −ρ U ∬ ∂φ∞/∂x n dS of the whole body condition (the steady
   /// translation, B∞ ẋ, the m-terms and diffraction) plus the m-term rate's ρ ∬ P A⁻¹ U(θ̇ n_z −
   /// ψ̇ n_y) n dS; its memory part is in `memory`. Zero at U = 0.
   Vec6 forward_speed = Vec6::Zero();
+  /// Levels 3–4: the impulsive part of the convective term of eq. (20), −ρ ∬ (V·∇φ∞) n dS, V the
+  /// panel's velocity in the ship frame (the hull's own motion), ∇φ∞ = ∇(P A⁻¹ v_n) of the stage's
+  /// body condition; its memory part is in `memory`. Zero at levels 1–2 (their linearised pressure
+  /// has no such term) and when switched off.
+  Vec6 convective = Vec6::Zero();
   /// The sum of all parts [N, N m]: the right-hand side F of (M + A∞) a = F.
   [[nodiscard]] Vec6 total() const {
-    return froude_krylov + hydrostatic + diffraction_impulsive + memory + forward_speed;
+    return froude_krylov + hydrostatic + diffraction_impulsive + memory + forward_speed + convective;
   }
 };
 

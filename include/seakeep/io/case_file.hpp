@@ -83,6 +83,8 @@ struct Case {
   std::optional<double> reference_lag;  ///< T_ref [s] of the far history on the mean surface (absent: off)
   int carry_neighbours = 6;             ///< neighbours of the fit that carries φ between steps (3 … 32)
   std::string dry_points = "zero";      ///< "zero" (the paper's φ = 0) or "continued"
+  bool convective_term = true;          ///< −V·∇φ of eq. (20) at levels 3–4
+  bool quadratic_pressure = false;      ///< ∇φ_I·∇φ + ½|∇φ|² of eq. (15) at levels 3–4
 };
 
 /// One key that the case-file parser accepts, with what docs/case-file.md says about it (that page

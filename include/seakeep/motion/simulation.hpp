@@ -105,6 +105,10 @@ struct SimulationSetup {
   /// Levels 3–4: φ at body points dry at an earlier step (forces::BodyNonlinearModelOptions::dry_points;
   /// default the paper's φ = 0).
   forces::DryPointRule dry_points = forces::DryPointRule::zero;
+  /// Levels 3–4: the convective −V·∇φ of eq. (20) (forces::BodyNonlinearModelOptions::convective_term).
+  bool convective_term = true;
+  /// Levels 3–4: the quadratic pressure of eq. (15) (forces::BodyNonlinearModelOptions::quadratic_pressure).
+  bool quadratic_pressure = false;
   /// Watchdog bounds: the run stops with a seakeep::DivergenceError (time, step, DOF, cause) when a
   /// translation of G exceeds `watchdog_translation` [m] (default: the hull length) or an angle
   /// exceeds `watchdog_angle` [rad] (default 1 rad ≈ 57°), or when the state or the forces stop
