@@ -211,6 +211,15 @@ Eigen::VectorXd BodyNonlinearForceModel::normal_velocity(const Points& x, const 
   return vn;
 }
 
+Points BodyNonlinearForceModel::physical_gradient(Points g) const {
+  // φ(x, y, z) = φ'(x, y, z − η_I(x, y)) on the original panels, φ' the solution on the mapped ones:
+  // ∂φ/∂x = ∂φ'/∂x − η_x ∂φ'/∂z, ∂φ/∂y = ∂φ'/∂y − η_y ∂φ'/∂z, ∂φ/∂z = ∂φ'/∂z.
+  if (eta_slope_.rows() == 0) return g;
+  g.col(0) -= (eta_slope_.col(0).array() * g.col(2).array()).matrix();
+  g.col(1) -= (eta_slope_.col(1).array() * g.col(2).array()).matrix();
+  return g;
+}
+
 Points BodyNonlinearForceModel::point_velocities(const Points& x, const BodyState& state, const Vec3& g_now) {
   const Vec3 v_g = state.velocity.head<3>();
   const Vec3 omega = state.velocity.tail<3>();
@@ -373,13 +382,26 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
            solver_.impulsive_potential((3.0 * vn - 4.0 * vn_then[1] + vn_then[0]) / (2.0 * dt_));
   }
   Vec6 force = rho * weights_.transpose() * rate;
-  Eigen::VectorXd dx_memory;
+  // Level 4: the slope of η_I at the original panels, for the chain rule of the mapped solution's
+  // gradient (physical_gradient); empty at level 3 or with the correction off.
+  eta_slope_.resize(0, 2);
+  if (options_.body_exact && options_.mapped_gradient_correction && o.wave) {
+    const double h = 1e-5 * std::max(1.0, o.hull->particulars().length);
+    eta_slope_.resize(n, 2);
+    for (Index i = 0; i < n; ++i) {
+      const double x = p.collocation(i, 0), y = p.collocation(i, 1);
+      eta_slope_(i, 0) = (eta(x + h, y) - eta(x - h, y)) / (2.0 * h);
+      eta_slope_(i, 1) = (eta(x, y + h) - eta(x, y - h)) / (2.0 * h);
+    }
+  }
+  const Points gradient = physical_gradient(sp.gradient);  // the whole ∇φ at the (original) panels
+  const Points gradient_memory = gradient - physical_gradient(solver_.impulsive_gradient(vn));
   if (speed_ != 0.0) {
     // The memory part of −ρ U ∬ ∂φ/∂x n dS: the total ∂φ/∂x less its impulsive part D_x A⁻¹ v_n.
-    dx_memory = sp.gradient_x - solver_.impulsive_gradient_x(vn);
+    const Eigen::VectorXd dx_memory = eta_slope_.rows() > 0 ? Eigen::VectorXd(gradient_memory.col(0))
+                                                            : Eigen::VectorXd(sp.gradient_x - solver_.impulsive_gradient_x(vn));
     force -= rho * speed_ * weights_.transpose() * dx_memory;
   }
-  const Points gradient_memory = sp.gradient - solver_.impulsive_gradient(vn);
   const Points velocities = point_velocities(p.collocation, state, g_now_);
   if (options_.convective_term) {
     // The memory part of −ρ ∬ (V·∇φ) n dS, extrapolated over the step with the rest of the memory
@@ -392,7 +414,7 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
     const waves::IncidentWave* wave = o.wave.get();
     Eigen::VectorXd q(n);
     for (Index i = 0; i < n; ++i) {
-      const Vec3 grad = sp.gradient.row(i).transpose();
+      const Vec3 grad = gradient.row(i).transpose();
       double v = 0.5 * grad.squaredNorm();
       if (wave) {
         const Vec3 x = p.collocation.row(i).transpose();
@@ -412,12 +434,13 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
   panel_.mesh = &p.mesh;
   panel_.potential = previous_.back().phi;
   panel_.sigma = sp.sigma;
+  panel_.gradient = gradient;
   const Eigen::MatrixXd known = known_rates(state);
   dphi_dt_known_ = rate + solver_.impulsive_potential(known.col(0) + known.col(1));
-  if (speed_ != 0.0) dphi_dt_known_ -= speed_ * sp.gradient_x;
+  if (speed_ != 0.0) dphi_dt_known_ -= speed_ * (eta_slope_.rows() > 0 ? Eigen::VectorXd(gradient.col(0)) : sp.gradient_x);
   if (options_.convective_term) {
     // −V·∇φ of eq. (20) in the panels' ∂φ/∂t (the pressure output), at the accepted state.
-    dphi_dt_known_ -= (velocities.array() * sp.gradient.array()).rowwise().sum().matrix();
+    dphi_dt_known_ -= (velocities.array() * gradient.array()).rowwise().sum().matrix();
   }
   panel_.dphi_dt = dphi_dt_known_;
   ++profile_.accepts;
@@ -458,10 +481,14 @@ ForceBreakdown BodyNonlinearForceModel::evaluate(const BodyState& state) const {
   out.forward_speed = o.rho * weights_.transpose() * dphi.col(1);
   Eigen::VectorXd vn;
   if (speed_ != 0.0 || options_.convective_term) vn = normal_velocity(body_.collocation, body_.normals, state, g_now_);
-  if (speed_ != 0.0) out.forward_speed -= o.rho * speed_ * weights_.transpose() * solver_.impulsive_gradient_x(vn);
+  Points gradient;  // the impulsive response's whole gradient (level 4: with the map's chain rule)
+  if (options_.convective_term || eta_slope_.rows() > 0) gradient = physical_gradient(solver_.impulsive_gradient(vn));
+  if (speed_ != 0.0) {
+    out.forward_speed -= o.rho * speed_ * weights_.transpose() *
+                         (eta_slope_.rows() > 0 ? Eigen::VectorXd(gradient.col(0)) : Eigen::VectorXd(solver_.impulsive_gradient_x(vn)));
+  }
   if (options_.convective_term) {
     // The impulsive part of −ρ ∬ (V·∇φ) n dS at the stage (its memory part is in `memory`).
-    const Points gradient = solver_.impulsive_gradient(vn);
     const Points v = point_velocities(body_.collocation, state, g_now_);
     const Eigen::VectorXd v_grad = (v.array() * gradient.array()).rowwise().sum().matrix();
     out.convective = -o.rho * weights_.transpose() * v_grad;
@@ -517,6 +544,7 @@ void BodyNonlinearForceModel::save_state(StateWriter& out) const {
   out.put(options_.mapping_max_turn_deg);
   out.put(static_cast<std::int64_t>(options_.convective_term));
   out.put(static_cast<std::int64_t>(options_.quadratic_pressure));
+  out.put(static_cast<std::int64_t>(options_.mapped_gradient_correction));
   out.put(memory_force_);
   Eigen::MatrixXd records(record_fields, static_cast<Index>(meshes_.size()));
   for (std::size_t k = 0; k < meshes_.size(); ++k) records.col(static_cast<Index>(k)) = record_column(meshes_[k]);
@@ -539,6 +567,8 @@ void BodyNonlinearForceModel::save_state(StateWriter& out) const {
   out.put(panel_.dphi_dt);
   out.put(panel_.sigma);
   out.put(dphi_dt_known_);
+  out.put(eta_slope_);
+  out.put(panel_.gradient);
   out.put(static_cast<std::int64_t>(previous_.size()));
   for (const Accepted& a : previous_) {
     out.put(Eigen::MatrixXd(a.pose.rotation));
@@ -573,6 +603,7 @@ void BodyNonlinearForceModel::restore_state(StateReader& in) {
   in.expect("level-4 mapping turn limit", options_.mapping_max_turn_deg);
   in.expect("convective term (0 off, 1 on)", static_cast<std::int64_t>(options_.convective_term));
   in.expect("quadratic pressure (0 off, 1 on)", static_cast<std::int64_t>(options_.quadratic_pressure));
+  in.expect("level-4 gradient chain rule (0 off, 1 on)", static_cast<std::int64_t>(options_.mapped_gradient_correction));
   std::vector<Vec6> force = in.get_vec6s("the memory forces");
   if (force.empty() || force.size() > static_cast<std::size_t>(options_.common.steps) + 1) {
     throw CheckpointError(fmt::format("{}: {} accepted steps do not fit a level-3 run of {} steps", in.what(), force.size(),
@@ -600,6 +631,16 @@ void BodyNonlinearForceModel::restore_state(StateReader& in) {
   const Eigen::VectorXd dphi_dt = in.get_matrix("the panel dphi/dt", n, 1);
   const Eigen::VectorXd sigma = in.get_matrix("the panel source strengths", n, 1);
   const Eigen::VectorXd known = in.get_matrix("the panel dphi/dt without the radiation impulsive part", n, 1);
+  const Eigen::MatrixXd eta_slope = in.get_matrix();
+  const Eigen::MatrixXd gradient = in.get_matrix();
+  if (gradient.rows() != 0 && (gradient.rows() != n || gradient.cols() != 3)) {
+    throw CheckpointError(fmt::format("{}: the panel gradient is {} × {} for {} panels", in.what(), gradient.rows(),
+                                      gradient.cols(), n));
+  }
+  if (eta_slope.rows() != 0 && (eta_slope.rows() != n || eta_slope.cols() != 2)) {
+    throw CheckpointError(fmt::format("{}: the level-4 wave slopes are {} × {} for {} panels", in.what(), eta_slope.rows(),
+                                      eta_slope.cols(), n));
+  }
   const std::int64_t held = in.get_int();
   if (held < 1 || held > 2) throw CheckpointError(fmt::format("{}: {} earlier accepted steps (1 or 2)", in.what(), held));
   std::vector<Accepted> previous(static_cast<std::size_t>(held));
@@ -665,6 +706,8 @@ void BodyNonlinearForceModel::restore_state(StateReader& in) {
   panel_.dphi_dt = dphi_dt;
   panel_.sigma = sigma;
   dphi_dt_known_ = known;
+  eta_slope_ = eta_slope;
+  panel_.gradient = gradient;
 }
 
 BodyNonlinearProfile BodyNonlinearForceModel::profile() const {

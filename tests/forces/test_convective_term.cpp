@@ -10,9 +10,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <seakeep/forces/body_nonlinear_force_model.hpp>
 
+#include "../wigley_head_wave.hpp"
 #include "wigley_head_sea.hpp"
 
 using namespace seakeep;
@@ -113,4 +115,59 @@ TEST_CASE("Level 3: the quadratic pressure of eq. (15) is Galilean invariant too
                                      << " N); difference between the descriptions " << quadratic.max_difference << " N");
   CHECK(quadratic.max_difference <= 1e-8 * quadratic.scale);
   CHECK(std::abs(quadratic.scale - linear.scale) >= 1e-4 * linear.scale);
+}
+
+namespace {
+
+/// The level-4 gradient at the original panels against the panel φ itself: over pairs of nearest
+/// neighbours i, j on one side of the hull, the rms of (φ_j − φ_i) − ½(∇φ_i + ∇φ_j)·(x_j − x_i) over
+/// the rms of φ_j − φ_i, after `steps` steps with the hull held in the kA 0.16 wave at Fn 0.2.
+double tangential_mismatch(bool chain_rule) {
+  const int steps = 6;
+  forces::PotentialModelOptions o = forces_test::wigley_head_sea(0.2 * std::sqrt(default_gravity * 100.0), steps, 0.5);
+  o.wave = test::wigley_head_wave(0.16);  // steep, so that η_x ∂φ/∂z is well above the panels' error
+  o.wetted_mesh = {16, 4};
+  forces::BodyNonlinearModelOptions o4;
+  o4.common = o;
+  o4.body_exact = true;
+  o4.mapped_gradient_correction = chain_rule;
+  forces::BodyNonlinearForceModel model(o4);
+  for (int m = 0; m <= steps; ++m) {
+    forces::BodyState s;
+    s.t = m * 0.5;
+    model.accept(s);
+  }
+  const forces::PanelPotential& pp = *model.panel_potential();
+  const Points& x = *pp.collocation;
+  const Points& n = *pp.normals;
+  double miss = 0.0, size = 0.0;
+  for (Index i = 0; i < x.rows(); ++i) {
+    Index best = -1;
+    double d_best = std::numeric_limits<double>::infinity();
+    for (Index j = 0; j < x.rows(); ++j) {
+      const double d = (x.row(j) - x.row(i)).norm();
+      if (j != i && n.row(i).dot(n.row(j)) > 0.8 && d < d_best) {
+        d_best = d;
+        best = j;
+      }
+    }
+    if (best < 0) continue;
+    const double dphi = pp.potential[best] - pp.potential[i];
+    const double predicted = 0.5 * (pp.gradient.row(i) + pp.gradient.row(best)).dot(x.row(best) - x.row(i));
+    miss += (dphi - predicted) * (dphi - predicted);
+    size += dphi * dphi;
+  }
+  return std::sqrt(miss / size);
+}
+
+}  // namespace
+
+TEST_CASE("Level 4: the mapped solution's gradient carried to the original panels by the map's chain rule", "[forces][level4]") {
+  // φ on an original panel is the mapped solution φ'(x, y, z − η_I) there, so its gradient is
+  // (∂φ'/∂x − η_x ∂φ'/∂z, ∂φ'/∂y − η_y ∂φ'/∂z, ∂φ'/∂z): with it the neighbours' differences of φ
+  // follow the gradient better than with the mapped gradient taken as it is.
+  const double with = tangential_mismatch(true);
+  const double without = tangential_mismatch(false);
+  INFO("rms mismatch of neighbour differences: with the chain rule " << with << ", without " << without);
+  CHECK(with < 0.9 * without);
 }

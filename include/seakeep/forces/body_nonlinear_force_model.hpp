@@ -102,6 +102,11 @@ struct BodyNonlinearModelOptions {
   /// ∇φ_s·∇φ_I and ∇φ_s·∇φ_u. Taken at each accepted step into the memory force and extrapolated over
   /// the step with it. false (default): left out, the linearised Bernoulli pressure.
   bool quadratic_pressure = false;
+  /// Level 4: the mapped solution's gradient carried to the original panels by the chain rule of the
+  /// map z' = z − η_I(x, y): ∂/∂x = ∂/∂x' − η_x ∂/∂z', ∂/∂y likewise, in −U ∂φ/∂x, −V·∇φ and the
+  /// quadratic pressure. At speed η_x U ∂φ_s/∂z' is first order in the wave. true (default, 2026-12-22);
+  /// false: the mapped gradient taken as it is (seakeep before).
+  bool mapped_gradient_correction = true;
   /// Level 4: the run stops (BodyExactBreakdown) when a mapped panel's normal makes more than this
   /// angle with its original panel's [deg] (180: inversion only). The mapping shears each panel by
   /// the change of η_I across it; the mapped panel turns by about atan(|∇η_I| · its height / its
@@ -186,7 +191,8 @@ struct BodyNonlinearProfile {
 /// Level 4 (options.body_exact): the mesh is the hull below η_I; φ, σ and the Rankine system live on its
 /// map to z = 0 (panel for panel), v_n, the modes, A∞ and the pressures on the original panels; an
 /// earlier step's φ is evaluated at the body-fixed points mapped by that step's own η_I (dry above η_I).
-/// The ∂/∂x of the speed terms is the mapped solution's (the map's ∂η_I/∂x ∂/∂z correction is not applied).
+/// The gradient of the speed and convective terms is the mapped solution's carried back by the map's
+/// chain rule (options.mapped_gradient_correction).
 /// The convective −V·∇φ of eq. (20) (options.convective_term, on by default) at stage times:
 /// its memory part −ρ ∬ (V·∇φ_mem) n dS at each accept (∇φ_mem the step's ∇φ less the impulsive
 /// (D_x, D_y, D_z) A⁻¹ v_n, V = v_G + Ω × (x − G) of the accepted state) goes into the memory force
@@ -257,6 +263,9 @@ class BodyNonlinearForceModel final : public ForceModel {
                                                 const Vec3& g_now) const;
   /// The velocity v_G + Ω × (x − g_now) of the body at points x (ship frame), N × 3.
   [[nodiscard]] static Points point_velocities(const Points& x, const BodyState& state, const Vec3& g_now);
+  /// Level 4 with the chain rule on: the mapped solution's gradient g' (N × 3) as the gradient at the
+  /// original panels, (g'_x − η_x g'_z, g'_y − η_y g'_z, g'_z); otherwise g unchanged.
+  [[nodiscard]] Points physical_gradient(Points g) const;
   /// The non-acceleration terms of Dv_n/Dt at the current panels: incident (column 0) and the
   /// rotation of the normals (column 1), for a state.
   [[nodiscard]] Eigen::MatrixXd known_rates(const BodyState& state) const;
@@ -303,6 +312,8 @@ class BodyNonlinearForceModel final : public ForceModel {
   std::vector<WettedMeshRecord> meshes_;
   PanelPotential panel_;
   Eigen::VectorXd dphi_dt_known_;
+  /// Level 4: (∂η_I/∂x, ∂η_I/∂y) at the last accepted step's original panels (N × 2); empty at level 3.
+  Eigen::MatrixXd eta_slope_;
   BodyNonlinearProfile profile_;
   mutable double evaluate_seconds_ = 0.0;
   mutable int evaluate_calls_ = 0;

@@ -96,6 +96,9 @@ struct PanelPotential {
   /// Source strength σ of the accepted step on the body panels [m/s] (the solution of the body
   /// condition A σ = v_n − memory, eq. 19; interior-lid strengths are not included).
   Eigen::VectorXd sigma;
+  /// Levels 3–4: the whole ∇φ at the panels, N × 3 [m/s] (level 4: the mapped solution's gradient
+  /// carried to the original panels by the map's chain rule); empty at levels 1–2.
+  Points gradient;
 };
 
 /// A force model: one virtual call per time-step evaluation (never per panel).
