@@ -482,7 +482,9 @@ ForceBreakdown BodyNonlinearForceModel::evaluate(const BodyState& state) const {
   Eigen::VectorXd vn;
   if (speed_ != 0.0 || options_.convective_term) vn = normal_velocity(body_.collocation, body_.normals, state, g_now_);
   Points gradient;  // the impulsive response's whole gradient (level 4: with the map's chain rule)
-  if (options_.convective_term || eta_slope_.rows() > 0) gradient = physical_gradient(solver_.impulsive_gradient(vn));
+  if (options_.convective_term || (speed_ != 0.0 && eta_slope_.rows() > 0)) {
+    gradient = physical_gradient(solver_.impulsive_gradient(vn));
+  }
   if (speed_ != 0.0) {
     out.forward_speed -= o.rho * speed_ * weights_.transpose() *
                          (eta_slope_.rows() > 0 ? Eigen::VectorXd(gradient.col(0)) : Eigen::VectorXd(solver_.impulsive_gradient_x(vn)));
