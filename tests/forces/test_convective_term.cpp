@@ -171,3 +171,22 @@ TEST_CASE("Level 4: the mapped solution's gradient carried to the original panel
   INFO("rms mismatch of neighbour differences: with the chain rule " << with << ", without " << without);
   CHECK(with < 0.9 * without);
 }
+
+TEST_CASE("Levels 3-4 with the convective term off: no convective force, at zero speed and at speed", "[forces][level4]") {
+  for (double speed : {0.0, 6.264}) {
+    for (bool exact : {false, true}) {
+      forces::BodyNonlinearModelOptions o;
+      o.common = forces_test::wigley_head_sea(speed, 2, 0.5);
+      o.body_exact = exact;
+      o.convective_term = false;
+      forces::BodyNonlinearForceModel model(o);
+      forces::BodyState s;
+      s.velocity[2] = 0.3;  // a heave velocity, which the term would see
+      model.accept(s);
+      s.t = 0.25;
+      const forces::ForceBreakdown f = model.evaluate(s);
+      CHECK(f.convective == Vec6::Zero());
+      CHECK(f.total().allFinite());
+    }
+  }
+}
