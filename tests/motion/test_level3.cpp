@@ -26,23 +26,19 @@ TEST_CASE("Level 3 against level 1 at kA = 0.001, 128 panels, T/32: Fn 0 (measur
   compare_levels(RunSpec{}, true);
 }
 
-TEST_CASE("Level 3 against level 1 at kA = 0.001, 128 panels, T/32: Fn 0.2 (measurement)", "[.][motion][level3]") {
-  // With the steady disturbance the levels differ (measured −22.1 % and 0.4° in heave, −3.4 % and
-  // 3.2° in pitch; −9.7 %, 12.0° and +1.6 %, 0.6° without the convective term, the case below):
-  // level 3 has the steady flow on the moving, re-meshed hull and its interaction with the motion
-  // (−V·∇φ_s), level 1 superposes it on the mean hull (Neumann–Kelvin).
-  RunSpec spec;
-  spec.froude = 0.2;
-  compare_levels(spec, false);
-}
-
-TEST_CASE("Level 3 against level 1 at kA = 0.001, 128 panels, T/32: Fn 0.2 without the convective term (measurement)",
+TEST_CASE("Level 3 against level 1 at kA = 0.001, 128 panels, T/32: Fn 0.2 with and without the convective term (measurement)",
           "[.][motion][level3]") {
-  // The −V·∇φ of eq. (20) left out, as before 2026-12-22 (docs/validation.md, "The convective term").
-  RunSpec spec;
-  spec.froude = 0.2;
-  spec.convective = false;
-  compare_levels(spec, false);
+  // With the steady disturbance the levels differ (measured −22.1 % and 0.4° in heave, −3.4 % and
+  // 3.2° in pitch; −9.7 %, 12.0° and +1.6 %, 0.6° without the convective term, as before 2026-12-22,
+  // docs/validation.md "The convective term"): level 3 has the steady flow on the moving, re-meshed
+  // hull and its interaction with the motion (−V·∇φ_s), level 1 superposes it on the mean hull
+  // (Neumann–Kelvin).
+  for (bool convective : {true, false}) {
+    RunSpec spec;
+    spec.froude = 0.2;
+    spec.convective = convective;
+    compare_levels(spec, false);
+  }
 }
 
 TEST_CASE("Level 3 agrees with level 1 at kA = 0.001 and Fn 0.2 without the steady disturbance (m-terms kept)",
