@@ -202,11 +202,6 @@ Eigen::MatrixXd BodyNonlinearSolver::impulsive_potential(const Eigen::MatrixXd& 
   return rankine_.potential * rankine_.solve(normal_velocity, Eigen::MatrixXd());
 }
 
-Eigen::MatrixXd BodyNonlinearSolver::impulsive_gradient_x(const Eigen::MatrixXd& normal_velocity) const {
-  SEAKEEP_VERIFY(surface_set_, "level 3: no wetted surface set");
-  return rankine_.gradient_x * rankine_.solve(normal_velocity, Eigen::MatrixXd());
-}
-
 Points BodyNonlinearSolver::impulsive_gradient(const Eigen::VectorXd& normal_velocity) const {
   SEAKEEP_VERIFY(surface_set_, "level 3: no wetted surface set");
   const Eigen::VectorXd sigma = rankine_.solve(normal_velocity, Eigen::MatrixXd());

@@ -395,12 +395,15 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
     }
   }
   const Points gradient = physical_gradient(sp.gradient);  // the whole ∇φ at the (original) panels
-  const Points gradient_memory = gradient - physical_gradient(solver_.impulsive_gradient(vn));
+  // The memory part of ∇φ: the whole less its impulsive part (D_x, D_y, D_z) A⁻¹ v_n, needed by the
+  // forward-speed term and the convective term only.
+  Points gradient_memory;
+  if (speed_ != 0.0 || options_.convective_term) {
+    gradient_memory = gradient - physical_gradient(solver_.impulsive_gradient(vn));
+  }
   if (speed_ != 0.0) {
-    // The memory part of −ρ U ∬ ∂φ/∂x n dS: the total ∂φ/∂x less its impulsive part D_x A⁻¹ v_n.
-    const Eigen::VectorXd dx_memory = eta_slope_.rows() > 0 ? Eigen::VectorXd(gradient_memory.col(0))
-                                                            : Eigen::VectorXd(sp.gradient_x - solver_.impulsive_gradient_x(vn));
-    force -= rho * speed_ * weights_.transpose() * dx_memory;
+    // The memory part of −ρ U ∬ ∂φ/∂x n dS.
+    force -= rho * speed_ * weights_.transpose() * gradient_memory.col(0);
   }
   const Points velocities = point_velocities(p.collocation, state, g_now_);
   if (options_.convective_term) {
@@ -437,7 +440,7 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
   panel_.gradient = gradient;
   const Eigen::MatrixXd known = known_rates(state);
   dphi_dt_known_ = rate + solver_.impulsive_potential(known.col(0) + known.col(1));
-  if (speed_ != 0.0) dphi_dt_known_ -= speed_ * (eta_slope_.rows() > 0 ? Eigen::VectorXd(gradient.col(0)) : sp.gradient_x);
+  if (speed_ != 0.0) dphi_dt_known_ -= speed_ * gradient.col(0);
   if (options_.convective_term) {
     // −V·∇φ of eq. (20) in the panels' ∂φ/∂t (the pressure output), at the accepted state.
     dphi_dt_known_ -= (velocities.array() * gradient.array()).rowwise().sum().matrix();
@@ -482,13 +485,8 @@ ForceBreakdown BodyNonlinearForceModel::evaluate(const BodyState& state) const {
   Eigen::VectorXd vn;
   if (speed_ != 0.0 || options_.convective_term) vn = normal_velocity(body_.collocation, body_.normals, state, g_now_);
   Points gradient;  // the impulsive response's whole gradient (level 4: with the map's chain rule)
-  if (options_.convective_term || (speed_ != 0.0 && eta_slope_.rows() > 0)) {
-    gradient = physical_gradient(solver_.impulsive_gradient(vn));
-  }
-  if (speed_ != 0.0) {
-    out.forward_speed -= o.rho * speed_ * weights_.transpose() *
-                         (eta_slope_.rows() > 0 ? Eigen::VectorXd(gradient.col(0)) : Eigen::VectorXd(solver_.impulsive_gradient_x(vn)));
-  }
+  if (speed_ != 0.0 || options_.convective_term) gradient = physical_gradient(solver_.impulsive_gradient(vn));
+  if (speed_ != 0.0) out.forward_speed -= o.rho * speed_ * weights_.transpose() * gradient.col(0);
   if (options_.convective_term) {
     // The impulsive part of −ρ ∬ (V·∇φ) n dS at the stage (its memory part is in `memory`).
     const Points v = point_velocities(body_.collocation, state, g_now_);

@@ -167,8 +167,6 @@ class BodyNonlinearSolver {
 
   /// P A⁻¹ v on the current mesh (columns: right-hand sides).
   [[nodiscard]] Eigen::MatrixXd impulsive_potential(const Eigen::MatrixXd& normal_velocity) const;
-  /// D_x A⁻¹ v on the current mesh: ∂/∂x of the impulsive response (fluid side).
-  [[nodiscard]] Eigen::MatrixXd impulsive_gradient_x(const Eigen::MatrixXd& normal_velocity) const;
   /// (D_x, D_y, D_z) A⁻¹ v on the current mesh for one right-hand side: the whole ∇ of the impulsive
   /// response (fluid side), N × 3.
   [[nodiscard]] Points impulsive_gradient(const Eigen::VectorXd& normal_velocity) const;
