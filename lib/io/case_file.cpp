@@ -40,7 +40,7 @@ const std::vector<CaseKey>& case_keys() {
       {"hull", "fk_subdivision", "integer", "", "4", "", "1 to 16",
        "each panel is split n × n for the Froude–Krylov and hydrostatic quadrature"},
       {"hull", "near_pairs", "string", "", "\"centroid\"", "", "centroid, adaptive",
-       "quadrature of the memory coefficients of near panel pairs, at every level: centroid (one point) or adaptive (the source panel split until its cells are small against their distance from the field point's image; bem::HistoryOptions::near_adaptive; 1.9× the kernel evaluations on the S175's 160 panels; docs/validation.md, the S175 at zero speed)"},
+       "quadrature of the memory coefficients of near panel pairs, at every level: centroid (one point) or adaptive (the source panel split until its cells are small against their distance from the field point's image; bem::HistoryOptions::near_adaptive; 1.9× the kernel evaluations on the S175's 160 panels; docs/validation.md, the S175 at zero speed). Recommended at levels 3–4: on the Wigley at 32 × 8 panels a level-3 run with centroid diverged at t = 101 s where adaptive converged (docs/validation.md, fig06 at level 3: the steady state)"},
 
       {"loading", "mass", "number", "kg", "", "ρ∇ of the mean wetted mesh (floating at rest)", "> 0", "body mass"},
       {"loading", "cog", "array of 3 numbers", "m", "", "(LCB, 0, 0) on the waterline; s175: its data file's LCG, VCG",
