@@ -749,7 +749,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
     // Levels 3–4: bounds of the re-panelised meshes over the run (level 4: and of its mapping to z = 0).
     const auto& meshes = run.wetted_meshes;
     Index lo = meshes.front().panels, hi = lo;
-    double aspect = 0.0, smallest = 1e300, turn = 0.0, ratio = 1e300, eta_lo = 1e300, eta_hi = -1e300;
+    double aspect = 0.0, smallest = 1e300, turn = 0.0, ratio = 1e300, eta_lo = 1e300, eta_hi = -1e300, dropped = 0.0;
     for (const auto& m : meshes) {
       lo = std::min(lo, m.panels);
       hi = std::max(hi, m.panels);
@@ -759,11 +759,13 @@ int run_case(const RunArgs& args, std::ostream& log) {
       ratio = std::min(ratio, m.mapping_min_area_ratio);
       eta_lo = std::min(eta_lo, m.elevation_min);
       eta_hi = std::max(eta_hi, m.elevation_max);
+      dropped = std::max(dropped, m.dropped_keel_fraction);
     }
     fmt::print(summary,
                "  \"wetted_meshes\": {{\"panels\": [{}, {}], \"max_aspect_ratio\": {:.6g}, \"min_area\": {:.6g}, "
-               "\"mapping_max_turn_deg\": {:.6g}, \"mapping_min_area_ratio\": {:.6g}, \"elevation_range\": [{:.6g}, {:.6g}]}},\n",
-               lo, hi, aspect, smallest, turn, ratio, eta_lo, eta_hi);
+               "\"mapping_max_turn_deg\": {:.6g}, \"mapping_min_area_ratio\": {:.6g}, \"elevation_range\": [{:.6g}, {:.6g}], "
+               "\"dropped_keel_fraction\": {:.6g}}},\n",
+               lo, hi, aspect, smallest, turn, ratio, eta_lo, eta_hi, dropped);
   }
   fmt::print(summary, "  \"slams\": {},\n  \"responses\": {{\n",
              post::count_slams(data[0], height, data[11], c.g, p.length, t_start));

@@ -294,6 +294,7 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
   record.max_aspect_ratio = info.max_aspect_ratio;
   record.min_area = wet.areas.minCoeff();
   record.max_area = wet.areas.maxCoeff();
+  record.dropped_keel_fraction = info.dropped_keel_fraction;
   if (options_.body_exact) {
     const geometry::PanelMesh mapped = geometry::map_to_mean_surface(wet, eta);
     check_mapping(wet, mapped, eta, state, m, &record);
@@ -501,12 +502,12 @@ ForceBreakdown BodyNonlinearForceModel::evaluate(const BodyState& state) const {
 
 namespace {
 
-constexpr Index record_fields = 11;
+constexpr Index record_fields = 12;
 
 Eigen::VectorXd record_column(const WettedMeshRecord& r) {
   Eigen::VectorXd c(record_fields);
   c << r.t, static_cast<double>(r.panels), r.triangles, r.max_aspect_ratio, r.min_area, r.max_area, r.volume,
-      r.mapping_max_turn_deg, r.mapping_min_area_ratio, r.elevation_min, r.elevation_max;
+      r.mapping_max_turn_deg, r.mapping_min_area_ratio, r.elevation_min, r.elevation_max, r.dropped_keel_fraction;
   return c;
 }
 
@@ -523,6 +524,7 @@ WettedMeshRecord record_from(const Eigen::VectorXd& c) {
   r.mapping_min_area_ratio = c[8];
   r.elevation_min = c[9];
   r.elevation_max = c[10];
+  r.dropped_keel_fraction = c[11];
   return r;
 }
 

@@ -379,7 +379,8 @@ TEST_CASE("run at level 4 (body exact) writes the re-panelised and mapped mesh b
   CHECK(summary.find("\"level\": 4,") != std::string::npos);
   const std::regex bounds("\"wetted_meshes\": \\{\"panels\": \\[([0-9]+), ([0-9]+)\\], \"max_aspect_ratio\": [0-9.e+-]+, "
                           "\"min_area\": [0-9.e+-]+, \"mapping_max_turn_deg\": ([0-9.e+-]+), \"mapping_min_area_ratio\": "
-                          "([0-9.e+-]+), \"elevation_range\": \\[([0-9.e+-]+), ([0-9.e+-]+)\\]\\}");
+                          "([0-9.e+-]+), \"elevation_range\": \\[([0-9.e+-]+), ([0-9.e+-]+)\\], "
+                          "\"dropped_keel_fraction\": ([0-9.e+-]+)\\}");
   std::smatch m;
   REQUIRE(std::regex_search(summary, m, bounds));
   INFO(m[0].str());
@@ -390,6 +391,8 @@ TEST_CASE("run at level 4 (body exact) writes the re-panelised and mapped mesh b
   CHECK(std::stod(m[4].str()) > 0.99);
   CHECK(std::stod(m[5].str()) < 0.0);
   CHECK(std::stod(m[6].str()) > 0.0);
+  // The tiny case's keel line stays wet in one piece: nothing of it is left unmeshed.
+  CHECK(std::stod(m[7].str()) == 0.0);
   // The per-part profile: every part was timed, their sum is within the run's wall time, one accept per
   // step, and the memory coefficients need kernel evaluations.
   const std::regex profile("\"level_profile\": \\{\"meshing_s\": ([0-9.e+-]+), \"rankine_s\": ([0-9.e+-]+), "

@@ -150,6 +150,9 @@ struct WettedMeshRecord {
   double mapping_min_area_ratio = 1.0;  ///< level 4: smallest mapped / original panel area (see above)
   double elevation_min = 0.0;     ///< level 4: lowest η_I over the wetted mesh's vertices [m]
   double elevation_max = 0.0;     ///< level 4: highest η_I over the wetted mesh's vertices [m]
+  /// Fraction of the hull's length parameter u where the keel line was wet but left unmeshed
+  /// (a short end piece beside the longest wet one; geometry::PanelisationInfo).
+  double dropped_keel_fraction = 0.0;
 };
 
 /// Wall-clock seconds by part, summed over the run, and counts.
