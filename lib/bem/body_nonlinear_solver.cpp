@@ -95,6 +95,36 @@ bool needs_adaptive(const BodyNonlinearOptions& o, const PastSurface& s, Index k
   return side > o.near_adaptive_threshold * o.near_resolution * rho;
 }
 
+/// The memory sum of φ at one field point p over one past surface s at `lag`: Σ_k q_k Gf_t with
+/// q = strength(k) (its density(k) per unit area on an adaptive near pair), step()'s kernel and
+/// near-pair rule (the centroid rule, or the adaptive one where needs_adaptive).
+template <class Strength, class Density>
+double memory_sum_at(const BodyNonlinearOptions& o, const PastSurface& s, const Vec3& p, double lag,
+                     Strength&& strength, Density&& density) {
+  const green::TransientKernelTable* table = o.kernel_table;
+  const auto kernel = [&](double r, double z) {
+    return table != nullptr ? table->evaluate_memory(r, z, lag, o.g) : green::transient_green(r, z, lag, o.g);
+  };
+  const double shift = o.speed * lag;
+  double sum = 0.0;
+  for (Index k = 0; k < s.points.rows(); ++k) {
+    const double dx = p.x() - s.points(k, 0) + shift, dy = p.y() - s.points(k, 1);
+    const double z = p.z() + s.points(k, 2);
+    if (o.near_adaptive && k < s.panels && dx * dx + dy * dy + z * z < s.near_distance2[k] &&
+        needs_adaptive(o, s, k, p, shift)) {
+      double part = 0.0;
+      detail::adaptive_panel_rule(s.corners[static_cast<std::size_t>(k)], p, shift, o.near_resolution,
+                                  [&](const Vec3& c, double w) {
+                                    part += w * kernel(std::hypot(p.x() - c.x() + shift, p.y() - c.y()), p.z() + c.z()).Gf_t;
+                                  });
+      sum += density(k) * part;
+    } else {
+      sum += strength(k) * kernel(table != nullptr ? std::sqrt(dx * dx + dy * dy) : std::hypot(dx, dy), z).Gf_t;
+    }
+  }
+  return sum;
+}
+
 }  // namespace
 
 std::vector<std::pair<int, double>> memory_terms(const BodyNonlinearOptions& options, int M) {
@@ -458,6 +488,41 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   past_.push_back(std::move(past));
   timings_.solve += seconds_since(start);
   return out;
+}
+
+Eigen::VectorXd BodyNonlinearSolver::potential_at(const Points& points) const {
+  SEAKEEP_VERIFY(!past_.empty(), "level 3: potential_at() before the first step()");
+  const int M = steps_taken() - 1;  // the last step: past_[M] holds its σ^M, the sums take m < M
+  const double dt = options_.dt;
+  const PastSurface& now = past_.back();
+  // σ^M from its stored density −(1/4π) w σ^M (w = ½Δt at M = 0, else Δt).
+  const double w = (M == 0 ? 0.5 : 1.0) * dt;
+  const Eigen::VectorXd sigma = now.density * (-4.0 * pi / w);
+  Eigen::VectorXd phi = rankine_potential_at(panels_.mesh, sigma, points, false);
+  std::vector<std::pair<int, double>> terms = memory_terms(options_, M);
+  const int direct_lags = std::isfinite(options_.reference_lag)
+                              ? static_cast<int>(std::floor(options_.reference_lag / dt * (1.0 + 1e-12)))
+                              : M;
+  for (Index i = 0; i < points.rows(); ++i) {
+    const Vec3 p = points.row(i).transpose();
+    double sum = 0.0;
+    for (const auto& [m, factor] : terms) {
+      const PastSurface& s = past_[static_cast<std::size_t>(m)];
+      const double lag = (M - m) * dt;
+      const double f = factor;
+      if (M - m > direct_lags) {
+        // The reference far history: this step's strengths lumped onto the reference sources.
+        const Eigen::VectorXd& q = s.reference_strength;
+        sum += memory_sum_at(options_, reference_sources_, p, lag, [&](Index k) { return f * q[k]; },
+                             [&](Index k) { return f * q[k] / reference_.areas[k]; });
+      } else {
+        sum += memory_sum_at(options_, s, p, lag, [&](Index k) { return f * s.strength[k]; },
+                             [&](Index k) { return f * s.density[k]; });
+      }
+    }
+    phi[i] += sum;
+  }
+  return phi;
 }
 
 const Eigen::MatrixXd& BodyNonlinearSolver::reference_coefficients(int lag) {

@@ -398,6 +398,23 @@ int run_case(const RunArgs& args, std::ostream& log) {
   const Vec3 cog = info.mass_properties.cog;
   const Vec3 probe = c.probe ? *c.probe : Vec3(0.5 * p.length, 0.0, -p.draft);  // FP, keel
   const double probe_height = probe.z();
+  if (c.level >= 3) {
+    // Levels 3–4: rw2's φ at one point fixed in the ship frame, the centroid of the mean wetted
+    // panel nearest to the probe's waterline point (the point levels 1–2 take on the mean hull), by
+    // eq. (12) at the point whether or not a wetted panel lies near it (probe_rate.hpp).
+    geometry::PanelisationOptions mean_options = setup.wetted_mesh;
+    mean_options.half = false;
+    const geometry::PanelMesh mean = geometry::panelise_wetted(*setup.hull, mean_options);
+    const Points& centroids = mean.centroids;
+    Index best = 0;
+    for (Index i = 1; i < centroids.rows(); ++i) {
+      if ((centroids.row(i).transpose() - Vec3(probe.x(), probe.y(), 0.0)).norm() <
+          (centroids.row(best).transpose() - Vec3(probe.x(), probe.y(), 0.0)).norm()) {
+        best = i;
+      }
+    }
+    setup.field_points = centroids.row(best);
+  }
 
   fs::create_directories(args.out);
   const fs::path series_path = fs::path(args.out) / "timeseries.csv";
@@ -648,10 +665,9 @@ int run_case(const RunArgs& args, std::ostream& log) {
         }
       }
       double dphi_dt = s.panel_potential->dphi_dt[nearest_panel];
-      if (c.level >= 3 && s.panel_potential->normals != nullptr) {
-        // Levels 3–4: φ fitted at a fixed point and differenced over the samples (probe_rate.hpp).
-        dphi_dt = probe_rate.update(cp, *s.panel_potential->normals, s.panel_potential->potential, nearest_panel,
-                                    s.t, dphi_dt);
+      if (c.level >= 3 && s.panel_potential->field_potential.size() == 1) {
+        // Levels 3–4: φ at the fixed field point, differenced over the samples (probe_rate.hpp).
+        dphi_dt = probe_rate.update(s.panel_potential->field_potential[0], s.t, dphi_dt);
       }
       r.rw2 = -dphi_dt / c.g;
       r.rvel2 = std::isnan(previous_rw2) || s.t <= previous_t ? 0.0 : (r.rw2 - previous_rw2) / (s.t - previous_t);

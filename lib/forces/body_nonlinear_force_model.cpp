@@ -439,6 +439,12 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
   panel_.potential = previous_.back().phi;
   panel_.sigma = sp.sigma;
   panel_.gradient = gradient;
+  if (options_.field_points.rows() > 0) {
+    // φ at the field points (ship frame), in the frame the surfaces were solved in (level 4: mapped).
+    Points solved = options_.field_points;
+    for (Index i = 0; i < solved.rows(); ++i) solved(i, 2) -= eta(solved(i, 0), solved(i, 1));
+    panel_.field_potential = solver_.potential_at(solved);
+  }
   const Eigen::MatrixXd known = known_rates(state);
   dphi_dt_known_ = rate + solver_.impulsive_potential(known.col(0) + known.col(1));
   if (speed_ != 0.0) dphi_dt_known_ -= speed_ * gradient.col(0);
@@ -571,6 +577,7 @@ void BodyNonlinearForceModel::save_state(StateWriter& out) const {
   out.put(dphi_dt_known_);
   out.put(eta_slope_);
   out.put(panel_.gradient);
+  out.put(panel_.field_potential);
   out.put(static_cast<std::int64_t>(previous_.size()));
   for (const Accepted& a : previous_) {
     out.put(Eigen::MatrixXd(a.pose.rotation));
@@ -635,6 +642,8 @@ void BodyNonlinearForceModel::restore_state(StateReader& in) {
   const Eigen::VectorXd known = in.get_matrix("the panel dphi/dt without the radiation impulsive part", n, 1);
   const Eigen::MatrixXd eta_slope = in.get_matrix();
   const Eigen::MatrixXd gradient = in.get_matrix();
+  const Eigen::VectorXd field_potential =
+      in.get_matrix("phi at the field points", options_.field_points.rows(), 1);
   if (gradient.rows() != 0 && (gradient.rows() != n || gradient.cols() != 3)) {
     throw CheckpointError(fmt::format("{}: the panel gradient is {} × {} for {} panels", in.what(), gradient.rows(),
                                       gradient.cols(), n));
@@ -710,6 +719,7 @@ void BodyNonlinearForceModel::restore_state(StateReader& in) {
   dphi_dt_known_ = known;
   eta_slope_ = eta_slope;
   panel_.gradient = gradient;
+  panel_.field_potential = field_potential;
 }
 
 BodyNonlinearProfile BodyNonlinearForceModel::profile() const {

@@ -1,81 +1,33 @@
 // SPDX-License-Identifier: Apache-2.0
-// rw2's ∂φ/∂t at levels 3–4 (lib/cli/probe_rate.hpp): φ fitted at one fixed point of re-panelised
-// meshes and differenced over the samples, against the analytic rate of a field linear in space.
+// rw2's ∂φ/∂t at levels 3–4 (lib/cli/probe_rate.hpp): φ at one fixed field point differenced over the
+// samples, against the analytic rate; and `seakeep run` at level 3 with the bow out of the water.
+#include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
 #include <seakeep/core/state_archive.hpp>
 
+#include "cli_files.hpp"
 #include "probe_rate.hpp"
 
-namespace {
-
-using seakeep::Index;
-using seakeep::Points;
-using seakeep::Vec3;
-
-/// Collocation points of a panelised strip of the plane y = 1 (x in [−5, 5], z in [−3, 0]) with nx × nz
-/// panels, shifted by `offset` along x: a mesh that changes count and spacing from sample to sample.
-struct Sample {
-  Points points, normals;
-};
-
-Sample strip(int nx, int nz, double offset) {
-  Sample s;
-  s.points.resize(nx * nz, 3);
-  s.normals.resize(nx * nz, 3);
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < nz; ++j) {
-      const Index k = i * nz + j;
-      s.points.row(k) << -5.0 + (i + 0.5) * 10.0 / nx + offset, 1.0, -3.0 + (j + 0.5) * 3.0 / nz;
-      s.normals.row(k) << 0.0, 1.0, 0.0;
-    }
-  return s;
-}
-
-/// φ = sin(ω t) (1 + 0.3 x + 0.2 z): its rate at a fixed point is ω cos(ω t) (1 + 0.3 x + 0.2 z).
-double field(const Vec3& x, double t, double omega) { return std::sin(omega * t) * (1.0 + 0.3 * x.x() + 0.2 * x.z()); }
-
-Index nearest(const Points& p, const Vec3& q) {
-  Index best = 0;
-  for (Index i = 1; i < p.rows(); ++i)
-    if ((p.row(i).transpose() - q).norm() < (p.row(best).transpose() - q).norm()) best = i;
-  return best;
-}
-
-}  // namespace
-
-TEST_CASE("ProbeRate: the fitted potential's BDF2 rate at a fixed point on meshes that change every sample",
+TEST_CASE("ProbeRate: BDF2 of the field point's potential over equal samples, a backward difference over unequal ones",
           "[cli][probe]") {
-  const double omega = 1.0, dt = 0.05;
-  const Vec3 probe(4.6, 1.0, 0.0);
+  const double omega = 1.0, dt = 0.05, amplitude = 3.0;
+  const auto phi = [&](double t) { return amplitude * std::sin(omega * t); };
+  const auto exact = [&](double t) { return amplitude * omega * std::cos(omega * t); };
   seakeep::cli::ProbeRate rate;
   seakeep::cli::ProbeRate restored;
-  double worst = 0.0, worst_nearest = 0.0;
+  double worst = 0.0;
   for (int n = 0; n <= 60; ++n) {
     const double t = n * dt;
-    // 10, 11 or 9 panels along, 4 or 5 down, shifted by up to ±0.35 m: the panel nearest the probe
-    // changes from sample to sample, as on a re-panelised hull.
-    const Sample s = strip(10 + (n % 3 == 1) - (n % 3 == 2), 4 + (n % 2), 0.35 * std::sin(1.7 * n));
-    Eigen::VectorXd phi(s.points.rows()), rate_at_panels(s.points.rows());
-    for (Index i = 0; i < s.points.rows(); ++i) {
-      phi[i] = field(s.points.row(i).transpose(), t, omega);
-      rate_at_panels[i] = omega * std::cos(omega * t) * (1.0 + 0.3 * s.points(i, 0) + 0.2 * s.points(i, 2));
-    }
-    const Index k = nearest(s.points, probe);
-    const double got = rate.update(s.points, s.normals, phi, k, t, rate_at_panels[k]);
-    const Vec3 p = rate.point();
-    const double exact = omega * std::cos(omega * t) * (1.0 + 0.3 * p.x() + 0.2 * p.z());
-    if (n == 0) {
-      CHECK(got == rate_at_panels[k]);  // the fallback until a second sample exists
-      CHECK((p - s.points.row(k).transpose()).norm() == 0.0);
-    }
-    if (n >= 2) worst = std::max(worst, std::abs(got - exact));
-    // The nearest panel's own (exact) rate is the rate at another point at every sample: what the
-    // panel values' rw2 would give.
-    worst_nearest = std::max(worst_nearest, std::abs(rate_at_panels[k] - exact));
+    const double got = rate.update(phi(t), t, -7.0);
+    if (n == 0) CHECK(got == -7.0);  // the fallback until a second sample exists
+    if (n == 1) CHECK(got == Approx((phi(t) - phi(0.0)) / dt).epsilon(1e-14));
+    if (n >= 2) worst = std::max(worst, std::abs(got - exact(t)));
     if (n == 30) {  // a checkpoint: the restored estimator continues bit for bit
       seakeep::StateWriter w;
       rate.save(w);
@@ -84,14 +36,90 @@ TEST_CASE("ProbeRate: the fitted potential's BDF2 rate at a fixed point on meshe
       restored.restore(r);
       CHECK(r.at_end());
     }
-    if (n > 30) CHECK(restored.update(s.points, s.normals, phi, k, t, 0.0) == got);
+    if (n > 30) CHECK(restored.update(phi(t), t, 0.0) == got);
   }
-  // The fit is exact for a linear field, so what is left is BDF2's truncation, at most the third time
-  // derivative's size times dt^2/3.
-  const Vec3 p = rate.point();
-  const double bdf2 = omega * omega * omega * dt * dt / 3.0 * (1.0 + 0.3 * p.x() + 0.2 * p.z());
-  INFO("worst rate error " << worst << " (BDF2 bound " << bdf2 << "); the nearest panel's rate is off by up to "
-                           << worst_nearest);
+  // BDF2's truncation: at most the third time derivative's size times dt²/3.
+  const double bdf2 = amplitude * omega * omega * omega * dt * dt / 3.0;
+  INFO("worst rate error " << worst << " (BDF2 bound " << bdf2 << ")");
   CHECK(worst <= 1.01 * bdf2);
-  CHECK(worst_nearest > 0.05);
+  CHECK(worst > 0.1 * bdf2);  // second order, not exact: the estimator is a difference
+
+  // After a step of another length: the backward difference over the last one.
+  const double t = 3.0 + 0.02;
+  CHECK(rate.update(phi(t), t, 0.0) == Approx((phi(t) - phi(3.0)) / 0.02).epsilon(1e-12));
+}
+
+namespace {
+
+/// The columns t, rw1, rw2, rw3 of a timeseries.csv.
+struct Relative {
+  std::vector<double> t, rw1, rw2, rw3;
+};
+
+Relative relative_columns(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    REQUIRE(at != names.end());
+    return static_cast<std::size_t>(at - names.begin());
+  };
+  const std::size_t t = column("t"), a = column("rw1"), b = column("rw2"), c = column("rw3");
+  Relative r;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::vector<double> v;
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+    r.t.push_back(v[t]);
+    r.rw1.push_back(v[a]);
+    r.rw2.push_back(v[b]);
+    r.rw3.push_back(v[c]);
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("seakeep run at level 3: rw2 stays of level 1's size while the bow is out of the water", "[cli][probe][heavy]") {
+  // fig06 (Wigley, Fn 0.2, λ/L 1.2, kA 0.08) on 8 × 3 panels a side, Δt 0.3 s, 45 s: the FP keel leaves
+  // the water in part of every encounter period. rw2 at level 3 comes from φ at the fixed point by
+  // eq. (12); the local fit of the panels' φ used before extrapolated from the foremost wetted panels
+  // there and gave |rw2| to 14 m against level 1's 1.7 m (docs/validation.md, "rw2 at a field point").
+  const std::vector<std::string> overrides = {"hull.panels_length=8", "hull.panels_girth=3", "time.dt=0.3",
+                                              "time.duration=45", "output.transient=0",
+                                              "'hull.near_pairs=\"centroid\"'"};
+  Relative by_level[2];
+  for (int k = 0; k < 2; ++k) {
+    const int level = k == 0 ? 1 : 3;
+    const auto dir = seakeep::cli_test::scratch("probe", "level" + std::to_string(level));
+    auto o = overrides;
+    o.push_back("level=" + std::to_string(level));
+    const int status = seakeep::cli_test::run_cli("fig06_wigley_fn020_wl12_ka008.toml", o, dir);
+    INFO(seakeep::cli_test::slurp(dir / "stderr.txt"));
+    REQUIRE(status == 0);
+    by_level[k] = relative_columns(seakeep::cli_test::read_text(dir / "run" / "timeseries.csv"));
+  }
+  const double draft = 6.25;  // the Wigley's (METHOD.md §9); the probe sits at the FP keel
+  double level1 = 0.0, wet = 0.0, dry = 0.0;
+  int dry_samples = 0;
+  for (std::size_t i = 0; i < by_level[0].t.size(); ++i) {
+    if (by_level[0].t[i] >= 20.0) level1 = std::max(level1, std::abs(by_level[0].rw2[i]));
+  }
+  const Relative& r = by_level[1];
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    if (r.t[i] < 20.0) continue;
+    const bool out = r.rw1[i] - r.rw3[i] > draft;  // the rigid relative motion lifts the keel above the wave
+    (out ? dry : wet) = std::max(out ? dry : wet, std::abs(r.rw2[i]));
+    dry_samples += out ? 1 : 0;
+  }
+  INFO("largest |rw2| from 20 s: level 1 " << level1 << " m; level 3 keel wet " << wet << " m, keel out " << dry
+                                           << " m (" << dry_samples << " samples)");
+  CHECK(dry_samples >= 10);
+  CHECK(level1 > 0.5);
+  CHECK(dry <= level1);        // measured 0.67 against 1.71 m (the fit: 14.1 m)
+  CHECK(wet <= 1.5 * level1);  // measured 2.16 m at the re-entries, where the hull passes the point (the fit: 7.3 m)
 }

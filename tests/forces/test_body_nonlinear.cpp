@@ -154,3 +154,46 @@ TEST_CASE("Level 4: the mapping turns normals no more than the wave slope, and b
   o4.mapping_max_turn_deg = 0.0;
   CHECK_THROWS_WITH(forces::BodyNonlinearForceModel(o4), Catch::Contains("mapping_max_turn_deg = 0 must lie in (0, 180]"));
 }
+
+TEST_CASE("Field points: φ at points fixed in the ship frame is the panels' φ at their centres (level 4: mapped by η_I)",
+          "[forces][level3][level4]") {
+  // The hull held at rest in the kA 0.08 head wave at Fn 0.2, the field points at the collocation
+  // points of the last step's wetted mesh. At level 3 every step's mesh is the same one, so eq. (12)
+  // at the points gives the solver's panel φ to rounding at every step. At level 4 the mesh below η_I
+  // changes with the wave and the points are those of the last step, mapped by z → z − η_I before the
+  // evaluation: the mapped panel's centroid differs from the mapped centre by the map's curvature
+  // across the panel only.
+  const int steps = 6;
+  const double dt = 0.5;
+  forces::PotentialModelOptions o = wigley_options(0.2 * std::sqrt(default_gravity * 100.0), steps, dt);
+  for (const bool exact : {false, true}) {
+    forces::BodyNonlinearModelOptions o3;
+    o3.common = o;
+    o3.body_exact = exact;
+    {
+      forces::BodyNonlinearForceModel probe(o3);
+      for (int m = 0; m <= steps; ++m) {
+        forces::BodyState s;
+        s.t = m * dt;
+        probe.accept(s);
+      }
+      o3.field_points = *probe.panel_potential()->collocation;
+    }
+    forces::BodyNonlinearForceModel model(o3);
+    double worst = 0.0, scale = 0.0;
+    for (int m = 0; m <= steps; ++m) {
+      forces::BodyState s;
+      s.t = m * dt;
+      model.accept(s);
+      const forces::PanelPotential& p = *model.panel_potential();
+      REQUIRE(p.field_potential.size() == o3.field_points.rows());
+      if (exact && m < steps) continue;  // level 4: the points are the last step's panels
+      REQUIRE(p.potential.size() == o3.field_points.rows());
+      worst = std::max(worst, (p.field_potential - p.potential).cwiseAbs().maxCoeff());
+      scale = std::max(scale, p.potential.cwiseAbs().maxCoeff());
+    }
+    INFO((exact ? "level 4" : "level 3") << ": largest |φ(field point) − φ(panel)| " << worst << " of " << scale);
+    CHECK(worst <= (exact ? 1e-2 : 1e-10) * scale);  // level 4: measured 4.2e-3
+    CHECK(scale > 0.0);
+  }
+}

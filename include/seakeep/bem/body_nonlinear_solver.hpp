@@ -171,6 +171,16 @@ class BodyNonlinearSolver {
   /// response (fluid side), N × 3.
   [[nodiscard]] Points impulsive_gradient(const Eigen::VectorXd& normal_velocity) const;
 
+  /// φ after the last step() at field points (ship frame at t_M, the frame of the surfaces: at level 4
+  /// the mapped one), by eq. (12) at the point: the Rankine part of σ^M on the current mesh
+  /// (rankine_potential_at) and the memory sums over the past surfaces m < M with step()'s kernel,
+  /// lags, weights and near-pair rule. Beyond T_ref (reference_lag) the reference strengths are
+  /// summed at the point directly (step() carries them from the reference collocation points), so at
+  /// the current collocation points the two differ by that carry alone. Sources make φ continuous
+  /// across the panels, so a point on, inside or outside the wetted surface is fine. Costs Σ_m K_m
+  /// kernels a point (one row of step()'s sums). Requires a step.
+  [[nodiscard]] Eigen::VectorXd potential_at(const Points& points) const;
+
   /// Collocation data of the current wetted mesh (that of the last set_surface()).
   [[nodiscard]] const BemPanels& panels() const noexcept { return panels_; }
   /// Steps taken so far, i.e. past surfaces stored (M of the next step()).

@@ -112,6 +112,11 @@ struct BodyNonlinearModelOptions {
   /// the change of η_I across it; the mapped panel turns by about atan(|∇η_I| · its height / its
   /// width) and inverts beyond 90°.
   double mapping_max_turn_deg = 60.0;
+  /// Points fixed in the ship frame (K × 3, m) where φ is evaluated at every accepted step by eq. (12)
+  /// at the point (bem::BodyNonlinearSolver::potential_at; level 4: at the point mapped by
+  /// z → z − η_I), into PanelPotential::field_potential: e.g. the relative-motion probe's station,
+  /// which a re-panelised mesh may leave far from any wetted panel. Empty (default): none.
+  Points field_points;
 };
 
 /// Level 4 broke down: the mapped surface is not a usable boundary (METHOD.md §6; the paper's level

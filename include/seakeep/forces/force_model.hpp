@@ -99,6 +99,9 @@ struct PanelPotential {
   /// Levels 3–4: the whole ∇φ at the panels, N × 3 [m/s] (level 4: the mapped solution's gradient
   /// carried to the original panels by the map's chain rule); empty at levels 1–2.
   Points gradient;
+  /// Levels 3–4: φ at the model's field points (BodyNonlinearModelOptions::field_points), fixed in the
+  /// ship frame [m²/s]; empty when there are none and at levels 1–2.
+  Eigen::VectorXd field_potential;
 };
 
 /// A force model: one virtual call per time-step evaluation (never per panel).
