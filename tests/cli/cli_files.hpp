@@ -45,25 +45,36 @@ inline std::filesystem::path scratch(const std::string& group, const std::string
   return dir;
 }
 
-/// The largest |column| of timeseries.csv from `t_from` on.
-inline double largest(const std::string& csv, const std::string& column, double t_from) {
+/// The named columns of a timeseries.csv text, in the order asked.
+inline std::vector<std::vector<double>> read_columns(const std::string& csv, const std::vector<std::string>& wanted) {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
   std::vector<std::string> names;
   std::stringstream header(line);
   for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
-  std::size_t col = names.size();
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    if (names[k] == column) col = k;
+  std::vector<std::size_t> at;
+  for (const auto& w : wanted) {
+    const auto it = std::find(names.begin(), names.end(), w);
+    REQUIRE(it != names.end());
+    at.push_back(static_cast<std::size_t>(it - names.begin()));
   }
-  REQUIRE(col < names.size());
-  double m = 0.0;
+  std::vector<std::vector<double>> out(wanted.size());
   while (std::getline(in, line)) {
     std::stringstream row(line);
     std::vector<double> v;
     for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
-    if (v[0] >= t_from) m = std::max(m, std::abs(v[col]));
+    for (std::size_t k = 0; k < at.size(); ++k) out[k].push_back(v[at[k]]);
+  }
+  return out;
+}
+
+/// The largest |column| of timeseries.csv from `t_from` on.
+inline double largest(const std::string& csv, const std::string& column, double t_from) {
+  const auto c = read_columns(csv, {"t", column});
+  double m = 0.0;
+  for (std::size_t i = 0; i < c[0].size(); ++i) {
+    if (c[0][i] >= t_from) m = std::max(m, std::abs(c[1][i]));
   }
   return m;
 }

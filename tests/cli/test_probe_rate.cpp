@@ -3,7 +3,6 @@
 // samples, against the analytic rate; and `seakeep run` at level 3 with the bow out of the water.
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,29 +56,8 @@ struct Relative {
 };
 
 Relative relative_columns(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
-  const auto column = [&](const std::string& name) {
-    const auto at = std::find(names.begin(), names.end(), name);
-    REQUIRE(at != names.end());
-    return static_cast<std::size_t>(at - names.begin());
-  };
-  const std::size_t t = column("t"), a = column("rw1"), b = column("rw2"), c = column("rw3");
-  Relative r;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::vector<double> v;
-    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
-    r.t.push_back(v[t]);
-    r.rw1.push_back(v[a]);
-    r.rw2.push_back(v[b]);
-    r.rw3.push_back(v[c]);
-  }
-  return r;
+  auto c = seakeep::cli_test::read_columns(csv, {"t", "rw1", "rw2", "rw3"});
+  return {std::move(c[0]), std::move(c[1]), std::move(c[2]), std::move(c[3])};
 }
 
 }  // namespace
