@@ -426,6 +426,7 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
     }
   }
   evaluations_ += evaluations + extra;
+  reference_values_.resize(0, 0);
   if (!reference_terms.empty()) add_reference_history(reference_terms, M, memory_n, memory_phi, memory_gradient);
   timings_.coefficients += seconds_since(start);
 
@@ -490,8 +491,10 @@ StepPotential BodyNonlinearSolver::step(const Eigen::VectorXd& normal_velocity) 
   return out;
 }
 
-Eigen::VectorXd BodyNonlinearSolver::potential_at(const Points& points) const {
+Eigen::VectorXd BodyNonlinearSolver::potential_at(const Points& points, const Points& normals) const {
   SEAKEEP_VERIFY(!past_.empty(), "level 3: potential_at() before the first step()");
+  SEAKEEP_VERIFY(normals.rows() == points.rows() && normals.cols() == 3 && points.cols() == 3,
+                 "level 3: potential_at() with {} points and {} normals", points.rows(), normals.rows());
   const int M = steps_taken() - 1;  // the last step: past_[M] holds its σ^M, the sums take m < M
   const double dt = options_.dt;
   const PastSurface& now = past_.back();
@@ -499,7 +502,7 @@ Eigen::VectorXd BodyNonlinearSolver::potential_at(const Points& points) const {
   const double w = (M == 0 ? 0.5 : 1.0) * dt;
   const Eigen::VectorXd sigma = now.density * (-4.0 * pi / w);
   Eigen::VectorXd phi = rankine_potential_at(panels_.mesh, sigma, points, false);
-  std::vector<std::pair<int, double>> terms = memory_terms(options_, M);
+  const std::vector<std::pair<int, double>> terms = memory_terms(options_, M);
   const int direct_lags = std::isfinite(options_.reference_lag)
                               ? static_cast<int>(std::floor(options_.reference_lag / dt * (1.0 + 1e-12)))
                               : M;
@@ -507,20 +510,24 @@ Eigen::VectorXd BodyNonlinearSolver::potential_at(const Points& points) const {
     const Vec3 p = points.row(i).transpose();
     double sum = 0.0;
     for (const auto& [m, factor] : terms) {
+      if (M - m > direct_lags) continue;  // the reference far history, below
       const PastSurface& s = past_[static_cast<std::size_t>(m)];
-      const double lag = (M - m) * dt;
       const double f = factor;
-      if (M - m > direct_lags) {
-        // The reference far history: this step's strengths lumped onto the reference sources.
-        const Eigen::VectorXd& q = s.reference_strength;
-        sum += memory_sum_at(options_, reference_sources_, p, lag, [&](Index k) { return f * q[k]; },
-                             [&](Index k) { return f * q[k] / reference_.areas[k]; });
-      } else {
-        sum += memory_sum_at(options_, s, p, lag, [&](Index k) { return f * s.strength[k]; },
-                             [&](Index k) { return f * s.density[k]; });
-      }
+      sum += memory_sum_at(options_, s, p, (M - m) * dt, [&](Index k) { return f * s.strength[k]; },
+                           [&](Index k) { return f * s.density[k]; });
     }
     phi[i] += sum;
+  }
+  if (reference_values_.size() != 0) {
+    // The reference far history as step() takes it: the sums at the reference collocation points
+    // carried to the points, with the first-order correction for their offset from the reference surface.
+    const Eigen::MatrixXd carried =
+        carry_to_points(reference_.collocation, reference_.normals, reference_values_, points, normals);
+    for (Index i = 0; i < points.rows(); ++i) {
+      const Vec3 gradient = carried.block<1, 3>(i, 1).transpose();
+      const Vec3 offset = points.row(i).transpose() - carried.block<1, 3>(i, 4).transpose();
+      phi[i] += carried(i, 0) + gradient.dot(offset);
+    }
   }
   return phi;
 }
@@ -652,6 +659,7 @@ void BodyNonlinearSolver::add_reference_history(const std::vector<std::pair<int,
   // gradient and the reference points themselves, so that φ(x) = φ̄ + ∇φ̄ · (x − x̄) with x̄ the
   // fitted foot point on the reference surface (first order in the point's offset from it).
   values.rightCols(3) = reference_.collocation;
+  reference_values_ = values;  // for potential_at() at other points
   const Eigen::MatrixXd carried =
       carry_to_points(reference_.collocation, reference_.normals, values, panels_.collocation, panels_.normals);
   for (Index i = 0; i < panels_.size(); ++i) {
@@ -696,6 +704,7 @@ void BodyNonlinearSolver::save_state(StateWriter& out) const {
     out.put(p.reference_strength);
   }
   out.put(convolution_);
+  out.put(reference_values_);
   out.put(static_cast<std::int64_t>(bytes_));
   out.put(static_cast<std::int64_t>(evaluations_));
   Eigen::VectorXd counted(static_cast<Index>(reference_counted_.size()));
@@ -755,6 +764,11 @@ void BodyNonlinearSolver::restore_state(StateReader& in) {
     if (options_.mirror_symmetry) p.mirror = surface_mirror_map(p.points, nullptr);
   }
   Eigen::VectorXd convolution = in.get_matrix();
+  Eigen::MatrixXd reference_values = in.get_matrix();
+  if (reference_values.size() != 0 && (reference_values.rows() != reference_.size() || reference_values.cols() != 7)) {
+    throw CheckpointError(fmt::format("{}: reference far-history sums of {} × {} for {} reference panels", in.what(),
+                                      reference_values.rows(), reference_values.cols(), reference_.size()));
+  }
   const std::int64_t bytes = in.get_int();
   const std::int64_t evaluations = in.get_int();
   const Eigen::MatrixXd counted = in.get_matrix();
@@ -778,6 +792,7 @@ void BodyNonlinearSolver::restore_state(StateReader& in) {
   past_ = std::move(past);
   past_.reserve(static_cast<std::size_t>(options_.steps) + 1);
   convolution_ = std::move(convolution);
+  reference_values_ = std::move(reference_values);
   bytes_ = static_cast<std::size_t>(bytes);
   evaluations_ = static_cast<std::size_t>(evaluations);
   reference_counted_.assign(static_cast<std::size_t>(counted.size()), 0);

@@ -414,6 +414,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
       }
     }
     setup.field_points = centroids.row(best);
+    setup.field_normals = mean.normals.row(best);
   }
 
   fs::create_directories(args.out);

@@ -89,6 +89,10 @@ BodyNonlinearForceModel::BodyNonlinearForceModel(const BodyNonlinearModelOptions
   SEAKEEP_VERIFY(std::isfinite(options.mapping_max_turn_deg) && options.mapping_max_turn_deg > 0.0 &&
                      options.mapping_max_turn_deg <= 180.0,
                  "level 4: mapping_max_turn_deg = {} must lie in (0, 180]", options.mapping_max_turn_deg);
+  SEAKEEP_VERIFY(options.field_points.rows() == options.field_normals.rows() &&
+                     (options.field_points.rows() == 0 || (options.field_points.cols() == 3 && options.field_normals.cols() == 3)),
+                 "level 3: {} field points need as many normals, 3 coordinates each (got {})", options.field_points.rows(),
+                 options.field_normals.rows());
   if (o.wave) {
     SEAKEEP_VERIFY(std::abs(o.wave->gravity() - o.g) <= 1e-9 * o.g && std::abs(o.wave->density() - o.rho) <= 1e-9 * o.rho,
                    "the wave was built with g = {}, rho = {} but the simulation uses g = {}, rho = {}",
@@ -443,7 +447,7 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
     // φ at the field points (ship frame), in the frame the surfaces were solved in (level 4: mapped).
     Points solved = options_.field_points;
     for (Index i = 0; i < solved.rows(); ++i) solved(i, 2) -= eta(solved(i, 0), solved(i, 1));
-    panel_.field_potential = solver_.potential_at(solved);
+    panel_.field_potential = solver_.potential_at(solved, options_.field_normals);
   }
   const Eigen::MatrixXd known = known_rates(state);
   dphi_dt_known_ = rate + solver_.impulsive_potential(known.col(0) + known.col(1));

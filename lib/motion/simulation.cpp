@@ -210,6 +210,7 @@ Prepared prepare(const SimulationSetup& s) {
     o3.convective_term = s.convective_term;
     o3.quadratic_pressure = s.quadratic_pressure;
     o3.field_points = s.field_points;
+    o3.field_normals = s.field_normals;
     o3.near_adaptive = s.near_adaptive;
     auto model = std::make_unique<forces::BodyNonlinearForceModel>(o3);
     p.level3 = model.get();

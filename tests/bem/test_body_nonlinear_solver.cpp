@@ -331,39 +331,43 @@ TEST_CASE("assemble_rankine with the mirror symmetry: the same matrices to round
 }
 
 TEST_CASE("potential_at: step()'s φ at the collocation points of moving re-panelised meshes at speed, both near-pair "
-          "rules; continuous across the surface; the reference far history summed at the point",
+          "rules, with and without the reference far history; continuous across the surface",
           "[bem][level3]") {
   static const green::TransientKernelTable table;
   const double dt = 0.4, speed = 6.26;  // Fn 0.2 for L = 100 m: the waterline sources too
   const int steps = 12;
+  const bem::BemPanels rest = posed_wigley(0.0, 0.0);
   for (const bool adaptive : {false, true}) {
     for (const bool tabulated : {false, true}) {
-      bem::BodyNonlinearOptions o;
-      o.dt = dt;
-      o.steps = steps;
-      o.speed = speed;
-      o.near_adaptive = adaptive;
-      o.kernel_table = tabulated ? &table : nullptr;  // the table: step() takes the mirror pairs
-      bem::BodyNonlinearSolver solver(o);
-      double worst = 0.0, scale = 0.0;
-      for (int m = 0; m <= steps; ++m) {
-        solver.set_surface(posed_wigley(0.3 * std::sin(0.8 * m * dt), 0.01 * std::cos(0.6 * m * dt)).mesh);
-        const Eigen::VectorXd v = body_condition(solver.panels(), m, dt);
-        const bem::StepPotential sp = solver.step(v);
-        const Eigen::VectorXd phi = sp.impulsive + sp.memory;
-        const Eigen::VectorXd at = solver.potential_at(solver.panels().collocation);
-        worst = std::max(worst, (at - phi).cwiseAbs().maxCoeff());
-        scale = std::max(scale, phi.cwiseAbs().maxCoeff());
+      for (const double t_ref : {std::numeric_limits<double>::infinity(), 1.2}) {
+        bem::BodyNonlinearOptions o;
+        o.dt = dt;
+        o.steps = steps;
+        o.speed = speed;
+        o.near_adaptive = adaptive;
+        o.kernel_table = tabulated ? &table : nullptr;  // the table: step() takes the mirror pairs
+        o.reference_lag = t_ref;                        // beyond 3 steps: carried from the mean surface
+        bem::BodyNonlinearSolver solver(o);
+        solver.set_reference_surface(rest.mesh);
+        double worst = 0.0, scale = 0.0;
+        for (int m = 0; m <= steps; ++m) {
+          solver.set_surface(posed_wigley(0.3 * std::sin(0.8 * m * dt), 0.01 * std::cos(0.6 * m * dt)).mesh);
+          const Eigen::VectorXd v = body_condition(solver.panels(), m, dt);
+          const bem::StepPotential sp = solver.step(v);
+          const Eigen::VectorXd phi = sp.impulsive + sp.memory;
+          const Eigen::VectorXd at = solver.potential_at(solver.panels().collocation, solver.panels().normals);
+          worst = std::max(worst, (at - phi).cwiseAbs().maxCoeff());
+          scale = std::max(scale, phi.cwiseAbs().maxCoeff());
+        }
+        INFO("adaptive " << adaptive << ", table " << tabulated << ", T_ref " << t_ref << " s: largest |potential_at − φ| "
+                         << worst << " of " << scale);
+        CHECK(worst <= 1e-11 * scale);
       }
-      INFO("adaptive " << adaptive << ", table " << tabulated << ": largest |potential_at − φ| " << worst << " of "
-                       << scale);
-      CHECK(worst <= 1e-11 * scale);
     }
   }
 
   // Continuity: the sources' φ is continuous across the panels, so points just inside and just outside
-  // a panel centre agree to first order in the offset, memory sums included; the field point off the
-  // surface differs from the panel value by about the gradient times the offset.
+  // a panel centre agree, memory sums included.
   bem::BodyNonlinearOptions o;
   o.dt = dt;
   o.steps = steps;
@@ -376,35 +380,16 @@ TEST_CASE("potential_at: step()'s φ at the collocation points of moving re-pane
   }
   const bem::BemPanels& p = solver.panels();
   Index i = 0;  // the panel where |φ| is largest
-  solver.potential_at(p.collocation).cwiseAbs().maxCoeff(&i);
-  Points pair(2, 3);
+  solver.potential_at(p.collocation, p.normals).cwiseAbs().maxCoeff(&i);
+  Points pair(2, 3), pair_normals(2, 3);
   const double eps = 1e-6;
   pair.row(0) = p.collocation.row(i) + eps * p.normals.row(i);
   pair.row(1) = p.collocation.row(i) - eps * p.normals.row(i);
-  const Eigen::VectorXd across = solver.potential_at(pair);
-  const double centre = solver.potential_at(p.collocation.row(i))[0];
+  pair_normals.row(0) = p.normals.row(i);
+  pair_normals.row(1) = p.normals.row(i);
+  const Eigen::VectorXd across = solver.potential_at(pair, pair_normals);
+  const double centre = solver.potential_at(p.collocation.row(i), p.normals.row(i))[0];
   INFO("φ at ±1e-6 m of panel " << i << ": " << across[0] << ", " << across[1] << " (centre " << centre << ")");
   CHECK(std::abs(across[0] - across[1]) <= 1e-4 * std::abs(centre));
-
-  // The reference far history: at a field point off the hull (the bow's station, 1 m ahead of the
-  // stem at z = −0.4 m), the reference terms are the strengths lumped on the mean wetted surface; on a
-  // hull that stays at rest every surface is the reference one, so the sum equals the direct one.
-  const bem::BemPanels rest = posed_wigley(0.0, 0.0);
-  Points probe(1, 3);
-  probe << 51.0, 0.0, -0.4;
-  double direct_value = 0.0, reference_value = 0.0;
-  for (const double t_ref : {std::numeric_limits<double>::infinity(), 1.2}) {
-    bem::BodyNonlinearOptions r = o;
-    r.reference_lag = t_ref;
-    bem::BodyNonlinearSolver s(r);
-    s.set_reference_surface(rest.mesh);
-    for (int m = 0; m <= steps; ++m) {
-      s.set_surface(rest.mesh);
-      s.step(body_condition(s.panels(), m, dt));
-    }
-    (std::isfinite(t_ref) ? reference_value : direct_value) = s.potential_at(probe)[0];
-  }
-  INFO("bow station: direct " << direct_value << ", reference far history beyond 1.2 s " << reference_value);
-  CHECK(std::abs(reference_value - direct_value) <= 1e-9 * std::abs(direct_value));
-  CHECK(std::abs(direct_value) > 0.0);
+  CHECK(std::abs(centre) > 1.0);
 }

@@ -178,6 +178,7 @@ TEST_CASE("Field points: φ at points fixed in the ship frame is the panels' φ 
         probe.accept(s);
       }
       o3.field_points = *probe.panel_potential()->collocation;
+      o3.field_normals = *probe.panel_potential()->normals;
     }
     forces::BodyNonlinearForceModel model(o3);
     double worst = 0.0, scale = 0.0;

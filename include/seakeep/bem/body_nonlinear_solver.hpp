@@ -173,13 +173,13 @@ class BodyNonlinearSolver {
 
   /// φ after the last step() at field points (ship frame at t_M, the frame of the surfaces: at level 4
   /// the mapped one), by eq. (12) at the point: the Rankine part of σ^M on the current mesh
-  /// (rankine_potential_at) and the memory sums over the past surfaces m < M with step()'s kernel,
-  /// lags, weights and near-pair rule. Beyond T_ref (reference_lag) the reference strengths are
-  /// summed at the point directly (step() carries them from the reference collocation points), so at
-  /// the current collocation points the two differ by that carry alone. Sources make φ continuous
-  /// across the panels, so a point on, inside or outside the wetted surface is fine. Costs Σ_m K_m
-  /// kernels a point (one row of step()'s sums). Requires a step.
-  [[nodiscard]] Eigen::VectorXd potential_at(const Points& points) const;
+  /// (rankine_potential_at), the memory sums over the past surfaces m < M with step()'s kernel, lags,
+  /// weights and near-pair rule, and beyond T_ref (reference_lag) the reference far history's sums
+  /// carried from the reference collocation points as step() carries them (`normals`: the side of the
+  /// surface each point belongs to, for that fit). At the current collocation points this is step()'s φ.
+  /// Sources make φ continuous across the panels, so a point on, inside or outside the wetted surface is
+  /// fine. Costs Σ_m K_m kernels a point over the direct lags (one row of step()'s sums).
+  [[nodiscard]] Eigen::VectorXd potential_at(const Points& points, const Points& normals) const;
 
   /// Collocation data of the current wetted mesh (that of the last set_surface()).
   [[nodiscard]] const BemPanels& panels() const noexcept { return panels_; }
@@ -239,6 +239,9 @@ class BodyNonlinearSolver {
   /// The reference coefficients at `lag` steps (computed on first use).
   const Eigen::MatrixXd& reference_coefficients(int lag);
   Eigen::VectorXd convolution_;
+  /// The reference far history's sums of the last step at the reference collocation points (N̄ × 7:
+  /// Gf_t's sum, its gradient, the points), for potential_at(); empty when the step had none.
+  Eigen::MatrixXd reference_values_;
   std::size_t bytes_ = 0;
   std::size_t evaluations_ = 0;
   BodyNonlinearTimings timings_;

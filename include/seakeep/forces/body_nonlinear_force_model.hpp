@@ -117,6 +117,9 @@ struct BodyNonlinearModelOptions {
   /// z → z − η_I), into PanelPotential::field_potential: e.g. the relative-motion probe's station,
   /// which a re-panelised mesh may leave far from any wetted panel. Empty (default): none.
   Points field_points;
+  /// Per field point the unit normal of the hull side it belongs to (K × 3; e.g. the mean wetted panel's
+  /// it was taken from), for the fit that carries the reference far history to it (reference_lag).
+  Points field_normals;
 };
 
 /// Level 4 broke down: the mapped surface is not a usable boundary (METHOD.md §6; the paper's level

@@ -112,6 +112,7 @@ struct SimulationSetup {
   /// Levels 3–4: points fixed in the ship frame where φ is evaluated every accepted step
   /// (forces::BodyNonlinearModelOptions::field_points; TimeSample::panel_potential->field_potential).
   Points field_points;
+  Points field_normals;  ///< per field point its hull side's normal (forces::BodyNonlinearModelOptions::field_normals)
   /// Watchdog bounds: the run stops with a seakeep::DivergenceError (time, step, DOF, cause) when a
   /// translation of G exceeds `watchdog_translation` [m] (default: the hull length) or an angle
   /// exceeds `watchdog_angle` [rad] (default 1 rad ≈ 57°), or when the state or the forces stop
