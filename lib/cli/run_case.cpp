@@ -398,6 +398,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
   const Vec3 cog = info.mass_properties.cog;
   const Vec3 probe = c.probe ? *c.probe : Vec3(0.5 * p.length, 0.0, -p.draft);  // FP, keel
   const double probe_height = probe.z();
+  const double probe_dx = 1e-4 * p.length;  // levels 3–4: the x step of rw2's ∂φ/∂x (below)
   if (c.level >= 3) {
     // Levels 3–4: rw2's φ at one point fixed in the ship frame, the centroid of the mean wetted
     // panel nearest to the probe's waterline point (the point levels 1–2 take on the mean hull), by
@@ -413,8 +414,17 @@ int run_case(const RunArgs& args, std::ostream& log) {
         best = i;
       }
     }
-    setup.field_points = centroids.row(best);
-    setup.field_normals = mean.normals.row(best);
+    // With the points a step h either side along x, for the −U ∂φ/∂x of the earth-frame ∂φ/∂t by a
+    // central difference (relative error about (h/panel)² ≈ 1e-5). The three lie 2h off the mean hull
+    // into the water, so that the difference takes the fluid side's ∂φ/∂x, as levels 1–2 do, and not the
+    // mean of both sides of the source sheet (they differ by σ n_x / 2 where the normal has an x part).
+    const Vec3 n = mean.normals.row(best).transpose();
+    const Vec3 centre = centroids.row(best).transpose() + 2.0 * probe_dx * n;
+    setup.field_points.resize(3, 3);
+    setup.field_points.row(0) = centre.transpose();
+    setup.field_points.row(1) = (centre + probe_dx * Vec3::UnitX()).transpose();
+    setup.field_points.row(2) = (centre - probe_dx * Vec3::UnitX()).transpose();
+    setup.field_normals = n.transpose().replicate(3, 1);
   }
 
   fs::create_directories(args.out);
@@ -666,9 +676,13 @@ int run_case(const RunArgs& args, std::ostream& log) {
         }
       }
       double dphi_dt = s.panel_potential->dphi_dt[nearest_panel];
-      if (c.level >= 3 && s.panel_potential->field_potential.size() == 1) {
-        // Levels 3–4: φ at the fixed field point, differenced over the samples (probe_rate.hpp).
-        dphi_dt = probe_rate.update(s.panel_potential->field_potential[0], s.t, dphi_dt);
+      if (c.level >= 3 && s.panel_potential->field_potential.size() == 3) {
+        // Levels 3–4: φ at the fixed field point, differenced over the samples (probe_rate.hpp): the
+        // rate at a point fixed in the ship frame; the earth-frame ∂φ/∂t of eq. (26) less U ∂φ/∂x, as
+        // the panels' ∂φ/∂t of levels 1–2 (forces::PanelPotential::dphi_dt).
+        const Eigen::VectorXd& f = s.panel_potential->field_potential;
+        const double dphi_dx = (f[1] - f[2]) / (2.0 * probe_dx);
+        dphi_dt = probe_rate.update(f[0], s.t, dphi_dt + setup.speed * dphi_dx) - setup.speed * dphi_dx;
       }
       r.rw2 = -dphi_dt / c.g;
       r.rvel2 = std::isnan(previous_rw2) || s.t <= previous_t ? 0.0 : (r.rw2 - previous_rw2) / (s.t - previous_t);
