@@ -32,7 +32,9 @@ ByRule run_by_rule(const std::string& name, const std::vector<std::string>& over
   const std::string case_name = "fig19_s175_fn0275_wl10_ka008.toml";
   ByRule r;
   const auto centroid_dir = seakeep::cli_test::scratch("near_pairs", name + "_centroid");
-  r.centroid = seakeep::cli_test::run_cli(case_name, overrides, centroid_dir);
+  auto centroid_overrides = overrides;
+  centroid_overrides.push_back("'hull.near_pairs=\"centroid\"'");  // the case file takes the adaptive rule
+  r.centroid = seakeep::cli_test::run_cli(case_name, centroid_overrides, centroid_dir);
   INFO("centroid rule: " << seakeep::cli_test::slurp(centroid_dir / "stderr.txt"));
   if (r.centroid == 0) r.centroid_series = seakeep::cli_test::read_text(centroid_dir / "run" / "timeseries.csv");
   auto adaptive_overrides = overrides;
