@@ -444,9 +444,11 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
   panel_.sigma = sp.sigma;
   panel_.gradient = gradient;
   if (options_.field_points.rows() > 0) {
-    // φ at the field points (ship frame), in the frame the surfaces were solved in (level 4: mapped).
+    // φ at the field points (ship frame), in the frame the surfaces were solved in (level 4: mapped),
+    // and at z = 0 there where the point lies above the free surface (level 4: the incident one): the
+    // free surface's value below it, not eq. (12) above z = 0, where its memory kernel does not hold.
     Points solved = options_.field_points;
-    for (Index i = 0; i < solved.rows(); ++i) solved(i, 2) -= eta(solved(i, 0), solved(i, 1));
+    for (Index i = 0; i < solved.rows(); ++i) solved(i, 2) = std::min(solved(i, 2) - eta(solved(i, 0), solved(i, 1)), 0.0);
     panel_.field_potential = solver_.potential_at(solved, options_.field_normals);
   }
   const Eigen::MatrixXd known = known_rates(state);

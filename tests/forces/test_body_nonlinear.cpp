@@ -197,4 +197,23 @@ TEST_CASE("Field points: φ at points fixed in the ship frame is the panels' φ 
     CHECK(worst <= (exact ? 1e-2 : 1e-10) * scale);  // level 4: measured 4.2e-3
     CHECK(scale > 0.0);
   }
+  // Level 4: points above the incident surface (here 5 and 10 m above z = 0, over crests of 0.9 m) are
+  // taken on the free surface below them, z = 0 of the mapped frame, so both give the same φ (without
+  // the rule eq. (12) above z = 0 gives two other values).
+  forces::BodyNonlinearModelOptions o4;
+  o4.common = o;
+  o4.body_exact = true;
+  o4.field_points.resize(2, 3);
+  o4.field_points << 45.0, 1.0, 5.0, 45.0, 1.0, 10.0;
+  o4.field_normals = Points::Zero(2, 3);
+  o4.field_normals.col(1).setOnes();
+  forces::BodyNonlinearForceModel above(o4);
+  for (int m = 0; m <= steps; ++m) {
+    forces::BodyState s;
+    s.t = m * dt;
+    above.accept(s);
+    const Eigen::VectorXd& f = above.panel_potential()->field_potential;
+    CHECK(std::isfinite(f[0]));
+    CHECK(f[0] == f[1]);
+  }
 }

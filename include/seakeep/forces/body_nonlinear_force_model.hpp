@@ -114,7 +114,8 @@ struct BodyNonlinearModelOptions {
   double mapping_max_turn_deg = 60.0;
   /// Points fixed in the ship frame (K × 3, m) where φ is evaluated at every accepted step by eq. (12)
   /// at the point (bem::BodyNonlinearSolver::potential_at; level 4: at the point mapped by
-  /// z → z − η_I), into PanelPotential::field_potential: e.g. the relative-motion probe's station,
+  /// z → z − η_I), and at z = 0 where it lies above the free surface (level 4: the incident one), into
+  /// PanelPotential::field_potential: e.g. the relative-motion probe's station,
   /// which a re-panelised mesh may leave far from any wetted panel. Empty (default): none.
   Points field_points;
   /// Per field point the unit normal of the hull side it belongs to (K × 3; e.g. the mean wetted panel's
