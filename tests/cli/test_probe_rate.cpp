@@ -60,6 +60,16 @@ Relative relative_columns(const std::string& csv) {
   return {std::move(c[0]), std::move(c[1]), std::move(c[2]), std::move(c[3])};
 }
 
+/// timeseries.csv of fig06 at `level` with the overrides (a scratch folder per group and level).
+std::string fig06_series(const std::string& group, int level, std::vector<std::string> overrides) {
+  const auto dir = seakeep::cli_test::scratch(group, "level" + std::to_string(level));
+  overrides.push_back("level=" + std::to_string(level));
+  const int status = seakeep::cli_test::run_cli("fig06_wigley_fn020_wl12_ka008.toml", overrides, dir);
+  INFO(seakeep::cli_test::slurp(dir / "stderr.txt"));
+  REQUIRE(status == 0);
+  return seakeep::cli_test::read_text(dir / "run" / "timeseries.csv");
+}
+
 }  // namespace
 
 TEST_CASE("seakeep run at level 3: rw2 stays of level 1's size while the bow is out of the water", "[cli][probe][heavy]") {
@@ -70,17 +80,8 @@ TEST_CASE("seakeep run at level 3: rw2 stays of level 1's size while the bow is 
   const std::vector<std::string> overrides = {"hull.panels_length=8", "hull.panels_girth=3", "time.dt=0.3",
                                               "time.duration=45", "output.transient=0",
                                               "'hull.near_pairs=\"centroid\"'"};
-  Relative by_level[2];
-  for (int k = 0; k < 2; ++k) {
-    const int level = k == 0 ? 1 : 3;
-    const auto dir = seakeep::cli_test::scratch("probe", "level" + std::to_string(level));
-    auto o = overrides;
-    o.push_back("level=" + std::to_string(level));
-    const int status = seakeep::cli_test::run_cli("fig06_wigley_fn020_wl12_ka008.toml", o, dir);
-    INFO(seakeep::cli_test::slurp(dir / "stderr.txt"));
-    REQUIRE(status == 0);
-    by_level[k] = relative_columns(seakeep::cli_test::read_text(dir / "run" / "timeseries.csv"));
-  }
+  const Relative by_level[2] = {relative_columns(fig06_series("probe", 1, overrides)),
+                                relative_columns(fig06_series("probe", 3, overrides))};
   const double draft = 6.25;  // the Wigley's (METHOD.md §9); the probe sits at the FP keel
   double level1 = 0.0, wet = 0.0, dry = 0.0;
   int dry_samples = 0;
@@ -112,14 +113,7 @@ TEST_CASE("seakeep run at level 3: rw2's mean at speed, the steady bow wave (U/g
                                               "'hull.near_pairs=\"centroid\"'"};
   double mean[2] = {0.0, 0.0};
   for (int k = 0; k < 2; ++k) {
-    const int level = k == 0 ? 1 : 3;
-    const auto dir = seakeep::cli_test::scratch("probe_mean", "level" + std::to_string(level));
-    auto o = overrides;
-    o.push_back("level=" + std::to_string(level));
-    const int status = seakeep::cli_test::run_cli("fig06_wigley_fn020_wl12_ka008.toml", o, dir);
-    INFO(seakeep::cli_test::slurp(dir / "stderr.txt"));
-    REQUIRE(status == 0);
-    const auto c = seakeep::cli_test::read_columns(seakeep::cli_test::read_text(dir / "run" / "timeseries.csv"), {"t", "rw2"});
+    const auto c = seakeep::cli_test::read_columns(fig06_series("probe_mean", k == 0 ? 1 : 3, overrides), {"t", "rw2"});
     int n = 0;
     for (std::size_t i = 0; i < c[0].size(); ++i) {
       if (c[0][i] < 12.0) continue;
