@@ -518,18 +518,24 @@ Eigen::VectorXd BodyNonlinearSolver::potential_at(const Points& points, const Po
     }
     phi[i] += sum;
   }
-  if (reference_values_.size() != 0) {
-    // The reference far history as step() takes it: the sums at the reference collocation points
-    // carried to the points, with the first-order correction for their offset from the reference surface.
-    const Eigen::MatrixXd carried =
-        carry_to_points(reference_.collocation, reference_.normals, reference_values_, points, normals);
-    for (Index i = 0; i < points.rows(); ++i) {
-      const Vec3 gradient = carried.block<1, 3>(i, 1).transpose();
-      const Vec3 offset = points.row(i).transpose() - carried.block<1, 3>(i, 4).transpose();
-      phi[i] += carried(i, 0) + gradient.dot(offset);
-    }
-  }
+  if (reference_values_.size() != 0) phi += reference_at(points, normals).col(0);  // as step() takes it
   return phi;
+}
+
+Eigen::MatrixXd BodyNonlinearSolver::reference_at(const Points& points, const Points& normals) const {
+  // The local linear fit of carry_to_points (ship frame) of the sums at the reference collocation
+  // points, their gradient and the reference points themselves, so that φ(x) = φ̄ + ∇φ̄ · (x − x̄) with
+  // x̄ the fitted foot point on the reference surface (first order in the point's offset from it).
+  const Eigen::MatrixXd carried =
+      carry_to_points(reference_.collocation, reference_.normals, reference_values_, points, normals);
+  Eigen::MatrixXd out(points.rows(), 4);
+  for (Index i = 0; i < points.rows(); ++i) {
+    const Vec3 gradient = carried.block<1, 3>(i, 1).transpose();
+    const Vec3 offset = points.row(i).transpose() - carried.block<1, 3>(i, 4).transpose();
+    out(i, 0) = carried(i, 0) + gradient.dot(offset);
+    out.block<1, 3>(i, 1) = gradient.transpose();
+  }
+  return out;
 }
 
 const Eigen::MatrixXd& BodyNonlinearSolver::reference_coefficients(int lag) {
@@ -655,17 +661,13 @@ void BodyNonlinearSolver::add_reference_history(const std::vector<std::pair<int,
       }
     }
   }
-  // To the current points: the local linear fit of carry_to_points (ship frame) of Gf_t's sum, its
-  // gradient and the reference points themselves, so that φ(x) = φ̄ + ∇φ̄ · (x − x̄) with x̄ the
-  // fitted foot point on the reference surface (first order in the point's offset from it).
+  // To the current points by reference_at(): Gf_t's sum, its gradient and the reference points.
   values.rightCols(3) = reference_.collocation;
-  reference_values_ = values;  // for potential_at() at other points
-  const Eigen::MatrixXd carried =
-      carry_to_points(reference_.collocation, reference_.normals, values, panels_.collocation, panels_.normals);
+  reference_values_ = std::move(values);  // kept for potential_at() at other points
+  const Eigen::MatrixXd at = reference_at(panels_.collocation, panels_.normals);
   for (Index i = 0; i < panels_.size(); ++i) {
-    const Vec3 gradient = carried.block<1, 3>(i, 1).transpose();
-    const Vec3 offset = panels_.collocation.row(i).transpose() - carried.block<1, 3>(i, 4).transpose();
-    memory_phi[i] += carried(i, 0) + gradient.dot(offset);
+    const Vec3 gradient = at.block<1, 3>(i, 1).transpose();
+    memory_phi[i] += at(i, 0);
     memory_n[i] += gradient.dot(panels_.normals.row(i).transpose());
     memory_gradient.row(i) += gradient.transpose();
   }

@@ -236,6 +236,9 @@ class BodyNonlinearSolver {
   /// The memory sums of the reference terms at the current points (adds to the three vectors).
   void add_reference_history(const std::vector<std::pair<int, double>>& terms, int M, Eigen::VectorXd& memory_n,
                              Eigen::VectorXd& memory_phi, Points& memory_gradient);
+  /// The reference far history of the last step (reference_values_) at points on either side of the
+  /// surface given by their normals: per point φ and its gradient (N × 4).
+  [[nodiscard]] Eigen::MatrixXd reference_at(const Points& points, const Points& normals) const;
   /// The reference coefficients at `lag` steps (computed on first use).
   const Eigen::MatrixXd& reference_coefficients(int lag);
   Eigen::VectorXd convolution_;
