@@ -12,9 +12,11 @@
 #include <fmt/format.h>
 
 #include <seakeep/bem/body_nonlinear_solver.hpp>
+#include <seakeep/bem/rankine_system.hpp>
 #include <seakeep/core/error.hpp>
 #include <seakeep/core/watchdog.hpp>
 #include <seakeep/forces/body_nonlinear_force_model.hpp>
+#include <seakeep/geometry/panel_mesh.hpp>
 #include <seakeep/motion/simulation.hpp>
 
 #include "run_case.hpp"
@@ -43,12 +45,13 @@ constexpr std::size_t allocation_overhead = 16;
 
 }  // namespace
 
-Level3Memory level3_memory(long panels, long waterline_segments, int steps, bool reference) {
+Level3Memory level3_memory(long panels, long waterline_segments, int steps, bool reference, long reference_rows) {
   Level3Memory m;
   m.panels = std::max(0L, panels);
   m.waterline_segments = std::max(0L, waterline_segments);
   m.surfaces = std::max(0, steps) + 1;
   m.reference = reference;
+  m.reference_rows = reference_rows < 0 ? m.panels : std::min(reference_rows, m.panels);
   const auto n = static_cast<std::size_t>(m.panels);
   const auto points = n + static_cast<std::size_t>(m.waterline_segments);
   // bem::PastSurface (body_nonlinear_solver.cpp, step()): points (K × 3) and strength (K) over the
@@ -60,12 +63,24 @@ Level3Memory level3_memory(long panels, long waterline_segments, int steps, bool
   // driver's time-series columns (run_case.cpp, 16 doubles).
   const std::size_t others = sizeof(motion::TimeSample) + sizeof(forces::WettedMeshRecord) + sizeof(Vec6) + 16 * sizeof(double);
   // The reference far history (bem::BodyNonlinearSolver::reference_coefficients): the lumped strengths
-  // a step, and one lag's coefficients, 4 N × K (N panels of the mean mesh, K its source points).
-  const std::size_t reference_bytes = reference ? (points + 4 * n * points) * sizeof(double) + allocation_overhead : 0;
+  // a step, and one lag's coefficients, 4 R × K (R of the mean mesh's panels, K its source points).
+  const auto rows = static_cast<std::size_t>(m.reference_rows);
+  const std::size_t reference_bytes = reference ? (points + 4 * rows * points) * sizeof(double) + allocation_overhead : 0;
   m.per_step = surface + others + reference_bytes;
   m.history = static_cast<std::size_t>(m.surfaces) * m.per_step;
   m.matrices = 2 * 4 * n * n * sizeof(double);
   return m;
+}
+
+long level3_reference_rows(const geometry::PanelMesh& mean, int steps) {
+  const forces::BodyNonlinearModelOptions defaults;  // what motion::simulate() gives the model
+  const Index n = mean.panel_count();
+  if (!defaults.mirror_symmetry || !forces::uses_kernel_table(defaults.kernel, n, steps)) return static_cast<long>(n);
+  const std::vector<Index> image = bem::surface_mirror_map(mean.centroids, &mean.normals);
+  if (image.empty()) return static_cast<long>(n);
+  long rows = 0;  // bem::BodyNonlinearSolver::set_reference_surface: the points i with image i' ≥ i
+  for (Index i = 0; i < n; ++i) rows += image[static_cast<std::size_t>(i)] >= i ? 1 : 0;
+  return rows;
 }
 
 void check_level3_memory(const Level3Memory& memory, const MemoryBudget& budget, double dt, const std::string& source) {
@@ -76,9 +91,12 @@ void check_level3_memory(const Level3Memory& memory, const MemoryBudget& budget,
   const long steps_fit = std::max(0L, static_cast<long>(room / std::max<std::size_t>(memory.per_step, 1)) - 1);
   const double share = memory.panels > 0 ? static_cast<double>(memory.waterline_segments) / static_cast<double>(memory.panels) : 0.0;
   long lo = 0, hi = std::max(1L, memory.panels);
+  const double row_share =
+      memory.panels > 0 ? static_cast<double>(memory.reference_rows) / static_cast<double>(memory.panels) : 1.0;
   auto fits = [&](long n) {
-    return level3_memory(n, std::lround(share * static_cast<double>(n)), memory.surfaces - 1, memory.reference).total() <=
-           budget.bytes;
+    return level3_memory(n, std::lround(share * static_cast<double>(n)), memory.surfaces - 1, memory.reference,
+                         std::lround(row_share * static_cast<double>(n)))
+               .total() <= budget.bytes;
   };
   while (lo < hi) {
     const long mid = lo + (hi - lo + 1) / 2;

@@ -380,13 +380,15 @@ int run_case(const RunArgs& args, std::ostream& log) {
     // first step and before any output (the solver's own check stops a run only when it gets there).
     geometry::PanelisationOptions mean_options = setup.wetted_mesh;
     mean_options.half = false;
-    const long segments =
-        setup.speed != 0.0 ? static_cast<long>(geometry::panelise_wetted(*setup.hull, mean_options).waterline.size()) : 0L;
+    const geometry::PanelMesh mean = geometry::panelise_wetted(*setup.hull, mean_options);
+    const long segments = setup.speed != 0.0 ? static_cast<long>(mean.waterline.size()) : 0L;
     // Panels a step: the re-panelised meshes have at most panels_length strips of panels_girth panels
     // a side where neighbouring stations keep the full girth count (geometry/panelise.cpp; fewer at
     // collapsing stations), the mean mesh's count where it has more.
     const long panels = std::max(static_cast<long>(info.wetted_panels), 2L * c.panels_length * c.panels_girth);
-    check_level3_memory(level3_memory(panels, segments, info.steps, c.reference_lag.has_value()), budget, c.dt, c.source);
+    check_level3_memory(level3_memory(panels, segments, info.steps, c.reference_lag.has_value(),
+                                      level3_reference_rows(mean, info.steps)),
+                        budget, c.dt, c.source);
   }
   // The bar only where someone watches it: a terminal, and not --quiet.
   auto progress = std::make_shared<RunProgress>(args.progress && !args.quiet && isatty(STDERR_FILENO) == 1,

@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace seakeep::geometry {
+struct PanelMesh;
+}  // namespace seakeep::geometry
+
 namespace seakeep::cli {
 
 struct RunArgs {
@@ -69,15 +73,25 @@ struct Level3Memory {
   long waterline_segments = 0;  ///< waterline segments per step at forward speed (0 at zero speed)
   int surfaces = 0;             ///< past surfaces the run stores: steps + 1
   bool reference = false;       ///< the reference far history's coefficients are counted
+  long reference_rows = 0;      ///< their rows a lag: panels, or one of each mirror pair (level3_memory)
   std::size_t per_step = 0;     ///< bytes one accepted step adds [B] (with the reference far history: its lag's coefficients too)
   std::size_t history = 0;      ///< surfaces × per_step [B]
   std::size_t matrices = 0;     ///< the Rankine systems [B]
   [[nodiscard]] std::size_t total() const noexcept { return history + matrices; }
 };
 /// reference: the far history on the mean surface (nonlinear.reference_lag) is on; its coefficients,
-/// 4 × points × points doubles a lag, are counted for every step (an upper bound: lags up to T_ref
-/// keep none).
-Level3Memory level3_memory(long panels, long waterline_segments, int steps, bool reference = false);
+/// 4 × rows × points doubles a lag, are counted for every step (an upper bound: lags up to T_ref
+/// keep none). reference_rows: the points of the mean surface they are kept for, all its panels, or
+/// one of each mirror pair where it is symmetric in y = 0 and the kernel table is used
+/// (bem::BodyNonlinearOptions::mirror_symmetry; level3_reference_rows); < 0 (default): `panels`.
+Level3Memory level3_memory(long panels, long waterline_segments, int steps, bool reference = false,
+                           long reference_rows = -1);
+
+/// The rows level 3 keeps of the reference far history's coefficients on the mean wetted mesh `mean`
+/// for a run of `steps` steps with the default force-model options: its panels, or one of each mirror
+/// pair in y = 0 where the mesh has the symmetry and the memory sums use the kernel table
+/// (forces::uses_kernel_table), as bem::BodyNonlinearSolver keeps them.
+long level3_reference_rows(const geometry::PanelMesh& mean, int steps);
 
 /// Refuses (seakeep::ResourceError, exit status 9) a level-3/4 run whose level3_memory() exceeds the
 /// budget, before the first step, with the numbers: panels, steps, bytes, the budget and its source,

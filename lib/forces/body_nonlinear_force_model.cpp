@@ -73,6 +73,12 @@ bem::BemPanels original_panels(const geometry::PanelMesh& wetted) {
 
 }  // namespace
 
+bool uses_kernel_table(KernelChoice kernel, Index mean_panels, int steps) {
+  const double n = static_cast<double>(mean_panels);
+  const double evaluations = 0.5 * n * n * static_cast<double>(steps) * static_cast<double>(steps);
+  return kernel == KernelChoice::table || (kernel == KernelChoice::automatic && evaluations > 5e5);
+}
+
 BodyNonlinearForceModel::BodyNonlinearForceModel(const BodyNonlinearModelOptions& options)
     : options_(options), dt_(options.common.dt), speed_(options.common.speed), solver_(solver_options(options)) {
   const PotentialModelOptions& o = options.common;
@@ -108,10 +114,7 @@ BodyNonlinearForceModel::BodyNonlinearForceModel(const BodyNonlinearModelOptions
   rest_residual_ = forces::rest_residual(fine_, o.mass, o.rho, o.g, o.rest_residual_tolerance, 3);
 
   const Index n = mean_.panel_count();
-  const double evaluations = 0.5 * static_cast<double>(n) * static_cast<double>(n) * o.steps * o.steps;
-  const bool use_table = options.kernel == KernelChoice::table ||
-                         (options.kernel == KernelChoice::automatic && evaluations > 5e5);
-  if (use_table) {
+  if (uses_kernel_table(options.kernel, n, o.steps)) {
     table_ = std::make_unique<green::TransientKernelTable>();
     bem::BodyNonlinearOptions s = solver_options(options_);
     s.kernel_table = table_.get();

@@ -16,6 +16,7 @@
 
 #include <seakeep/bem/convolution_history.hpp>
 #include <seakeep/core/watchdog.hpp>
+#include <seakeep/forces/body_nonlinear_force_model.hpp>
 #include <seakeep/geometry/hulls.hpp>
 #include <seakeep/geometry/panelise.hpp>
 
@@ -154,4 +155,32 @@ TEST_CASE("limits: a level-3 run whose past-surface history would not fit is ref
   // A generous budget runs the whole case.
   CHECK(run_cli(fig06, small, generous, "--memory-limit 1G") == 0);
   CHECK(fs::exists(generous / "run" / "summary.json"));
+}
+
+TEST_CASE("limits: the reference far history is counted for one of each mirror pair where the solver keeps only those",
+          "[cli][limits][level3]") {
+  // The Wigley's mean wetted mesh, 12 × 3 panels a side (72 panels, all off y = 0, in 36 mirror pairs).
+  geometry::PanelisationOptions options;
+  options.panels_length = 12;
+  options.panels_girth = 3;
+  const geometry::PanelMesh mean = geometry::panelise_wetted(geometry::WigleyHull(), options);
+  REQUIRE(mean.panel_count() == 72);
+  // 30 steps: 72² · 30² / 2 = 2.3e6 kernel evaluations, beyond the automatic rule's 5e5, so the kernel
+  // table and with it the mirrored sums (bem::BodyNonlinearOptions::mirror_symmetry).
+  CHECK(forces::uses_kernel_table(forces::KernelChoice::automatic, 72, 30));
+  CHECK(cli::level3_reference_rows(mean, 30) == 36);
+  // 9 steps: 2.1e5 evaluations, the exact kernel, whose sums take every row.
+  CHECK_FALSE(forces::uses_kernel_table(forces::KernelChoice::automatic, 72, 9));
+  CHECK(cli::level3_reference_rows(mean, 9) == 72);
+  // A mesh that is not symmetric: one panel moved 1 mm across.
+  geometry::PanelMesh skewed = mean;
+  skewed.centroids(5, 1) += 1e-3;
+  CHECK(cli::level3_reference_rows(skewed, 30) == 72);
+  // Per step, the coefficients of one lag: 4 × rows × (panels + segments) doubles.
+  const cli::Level3Memory all = cli::level3_memory(72, 24, 30, true);
+  const cli::Level3Memory mirrored = cli::level3_memory(72, 24, 30, true, 36);
+  CHECK(all.reference_rows == 72);
+  CHECK(mirrored.reference_rows == 36);
+  CHECK(all.per_step - mirrored.per_step == 4 * 36 * 96 * sizeof(double));
+  CHECK(cli::level3_memory(72, 24, 30, false, 36).per_step == cli::level3_memory(72, 24, 30).per_step);
 }

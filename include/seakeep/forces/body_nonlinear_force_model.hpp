@@ -31,6 +31,10 @@ enum class KernelChoice {
   exact,      ///< green::transient_green (the level-1 default below 5·10⁶ evaluations)
 };
 
+/// Whether a level-3 model with this choice sums its memory with the kernel table: `table`, or
+/// `automatic` where N² · steps² / 2 exceeds 5·10⁵ (N: the mean wetted mesh's panels, steps: the run's).
+[[nodiscard]] bool uses_kernel_table(KernelChoice kernel, Index mean_panels, int steps);
+
 /// The φ of an earlier step at a body-fixed point that was dry then (above z = 0; level 4: above
 /// η_I), in the backward difference of ∂φ/∂t at a panel that has (re-)entered the water.
 enum class DryPointRule {
