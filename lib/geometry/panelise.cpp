@@ -112,14 +112,16 @@ double station_parameter(double t, StationSpacing spacing) {
   return t;
 }
 
-/// The wetted interval [ua, ub] of the keel line v = 0 (the same on both sides). Where the keel line
-/// is wet in several pieces the longest is meshed if the others together span at most
-/// `max_dropped_keel` of u (below the resolution of any usable station spacing: e.g. the S175's stern
-/// keel wet over 0.9 m aft of a dry stretch); their extent goes to *dropped. Longer extra pieces are
-/// an error: seakeep meshes one wetted interval per hull.
+/// The wetted intervals [ua, ub] of the keel line v = 0 (the same on both sides), in increasing u.
+/// Where the keel line is wet in several pieces, each piece is meshed on its own (e.g. the forefoot
+/// wet in a crest beyond a dry stretch at level 4) except those beside the longest that span at most
+/// `max_dropped_keel` of u each (below the resolution of any usable station spacing: e.g. the S175's
+/// stern keel wet over 0.9 m aft of a dry stretch), which are left unmeshed; their extent goes to
+/// *dropped.
 constexpr double max_dropped_keel = 0.01;
 
-std::pair<double, double> wetted_keel_range(const Mesher& mesher, const HullSurface& hull, double* dropped) {
+std::vector<std::pair<double, double>> wetted_keel_ranges(const Mesher& mesher, const HullSurface& hull,
+                                                          double* dropped) {
   constexpr int samples = 400;
   std::vector<double> f(samples + 1);
   for (int i = 0; i <= samples; ++i) f[static_cast<std::size_t>(i)] = mesher.clearance(static_cast<double>(i) / samples, 0.0);
@@ -143,26 +145,24 @@ std::pair<double, double> wetted_keel_range(const Mesher& mesher, const HullSurf
   for (std::size_t r = 1; r < runs.size(); ++r) {
     if (runs[r].second - runs[r].first > runs[main].second - runs[main].first) main = r;
   }
-  // A piece of k wet samples spans at most (k + 1)/samples of u (to the dry samples beside it).
+  std::vector<std::pair<double, double>> pieces;
   double other = 0.0;
   for (std::size_t r = 0; r < runs.size(); ++r) {
-    if (r != main) other += static_cast<double>(runs[r].second - runs[r].first + 2) / samples;
-  }
-  if (other > max_dropped_keel) {
-    const int dry_sample = main > 0 ? runs[main - 1].second + 1 : runs[1].first - 1;  // beside the longest
-    throw Error(fmt::format(
-        "{}: the wetted keel line splits into several pieces (dry near u = {:.4f}; the pieces beside the "
-        "longest span {:.4f} of the length, more than the {:.2f} left unmeshed); seakeep meshes one wetted "
-        "interval per hull; reduce the trim or the wave steepness",
-        hull.name(), static_cast<double>(dry_sample) / samples, other, max_dropped_keel));
+    // A piece of k wet samples spans at most (k + 1)/samples of u (to the dry samples beside it).
+    const double span = static_cast<double>(runs[r].second - runs[r].first + 2) / samples;
+    if (r != main && span <= max_dropped_keel) {
+      other += span;
+      continue;
+    }
+    const int first = runs[r].first, last = runs[r].second;
+    double ua = 0.0;
+    double ub = 1.0;
+    if (first > 0) ua = mesher.keel_root(static_cast<double>(first - 1) / samples, static_cast<double>(first) / samples);
+    if (last < samples) ub = mesher.keel_root(static_cast<double>(last) / samples, static_cast<double>(last + 1) / samples);
+    pieces.emplace_back(ua, ub);
   }
   if (dropped != nullptr) *dropped = other;
-  const int first = runs[main].first, last = runs[main].second;
-  double ua = 0.0;
-  double ub = 1.0;
-  if (first > 0) ua = mesher.keel_root(static_cast<double>(first - 1) / samples, static_cast<double>(first) / samples);
-  if (last < samples) ub = mesher.keel_root(static_cast<double>(last) / samples, static_cast<double>(last + 1) / samples);
-  return {ua, ub};
+  return pieces;
 }
 
 /// Chord length along a station from the keel to v.
@@ -316,25 +316,51 @@ std::vector<ZipStep> zip_strip(int na, int nb) {
   return steps;
 }
 
+void mesh_stations(const HullSurface& hull, const Mesher& mesher, const PanelisationOptions& options, double side,
+                   double max_girth, std::vector<Station>& stations, const std::vector<double>& girth, HalfMesh* half);
+
 HalfMesh mesh_half(const HullSurface& hull, const Mesher& mesher, const PanelisationOptions& options,
                    double side) {
   SEAKEEP_VERIFY(options.panels_length >= 1 && options.panels_girth >= 1,
                  "panelisation: panels_length and panels_girth must be at least 1, got {} and {}",
                  options.panels_length, options.panels_girth);
   HalfMesh out;
-  const auto [ua, ub] = wetted_keel_range(mesher, hull, &out.dropped_keel);
-  const int nu = options.panels_length;
-  std::vector<Station> stations(static_cast<std::size_t>(nu) + 1);
+  const std::vector<std::pair<double, double>> pieces = wetted_keel_ranges(mesher, hull, &out.dropped_keel);
+  // Each wetted piece of the keel line gets its own stations: panels_length strips over the pieces
+  // together, shared by their extents in u, at least two a piece (one piece: panels_length, as before).
+  double wetted_u = 0.0;
+  for (const auto& [ua, ub] : pieces) wetted_u += ub - ua;
+  std::vector<std::vector<Station>> piece_stations;
+  std::vector<std::vector<double>> piece_girth;
   double max_girth = 0.0;
-  std::vector<double> girth(stations.size());
-  for (std::size_t k = 0; k < stations.size(); ++k) {
-    Station& s = stations[k];
-    s.u = ua + (ub - ua) * station_parameter(static_cast<double>(k) / nu, options.spacing);
-    s.v_top = mesher.waterline_v(s.u, &s.top_on_surface);
-    if (!s.top_on_surface) out.deck_immersed = true;
-    girth[k] = s.v_top > 0.0 ? girth_length(mesher, s.u, s.v_top) : 0.0;
-    max_girth = std::max(max_girth, girth[k]);
+  for (const auto& [ua, ub] : pieces) {
+    const int nu = pieces.size() == 1
+                       ? options.panels_length
+                       : std::max(2, static_cast<int>(std::lround(options.panels_length * (ub - ua) / wetted_u)));
+    std::vector<Station> stations(static_cast<std::size_t>(nu) + 1);
+    std::vector<double> girth(stations.size());
+    for (std::size_t k = 0; k < stations.size(); ++k) {
+      Station& s = stations[k];
+      s.u = ua + (ub - ua) * station_parameter(static_cast<double>(k) / nu, options.spacing);
+      s.v_top = mesher.waterline_v(s.u, &s.top_on_surface);
+      if (!s.top_on_surface) out.deck_immersed = true;
+      girth[k] = s.v_top > 0.0 ? girth_length(mesher, s.u, s.v_top) : 0.0;
+      max_girth = std::max(max_girth, girth[k]);
+    }
+    piece_stations.push_back(std::move(stations));
+    piece_girth.push_back(std::move(girth));
   }
+  for (std::size_t piece = 0; piece < pieces.size(); ++piece) {
+    mesh_stations(hull, mesher, options, side, max_girth, piece_stations[piece], piece_girth[piece], &out);
+  }
+  return out;
+}
+
+/// The panels and waterline segments of one wetted piece's stations, appended to *out (its vertices
+/// numbered after those already there). max_girth: the largest wetted girth over every piece.
+void mesh_stations(const HullSurface& hull, const Mesher& mesher, const PanelisationOptions& options, double side,
+                   double max_girth, std::vector<Station>& stations, const std::vector<double>& girth, HalfMesh* half) {
+  HalfMesh& out = *half;
   // Girth panel counts: the full count wherever the wetted girth is at least half the largest, fewer
   // where a station's girth collapses (keel crossing the surface, narrow ends), so that panels there
   // stay compact; the strips between stations of different counts get triangles.
@@ -439,7 +465,6 @@ HalfMesh mesh_half(const HullSurface& hull, const Mesher& mesher, const Panelisa
       out.waterline.push_back(seg);
     }
   }
-  return out;
 }
 
 PanelMesh assemble(const std::vector<HalfMesh>& halves, const Pose& pose, bool half,

@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 #include <map>
+#include <set>
 
 #include <seakeep/core/constants.hpp>
 #include <seakeep/core/error.hpp>
@@ -192,7 +194,7 @@ TEST_CASE("A hull lifted out of the water is an error that says so", "[panelise]
   }
 }
 
-TEST_CASE("A keel line wet in pieces: a short end piece is left unmeshed and reported, a long one is an error",
+TEST_CASE("A keel line wet in pieces: a short end piece is left unmeshed and reported",
           "[panelise]") {
   // The Wigley in calm water except for a 2 m trough below the keel starting `end` metres from the
   // x = -L/2 end: the keel line is wet over [-L/2, -L/2 + end], dry over the trough, wet beyond.
@@ -217,14 +219,99 @@ TEST_CASE("A keel line wet in pieces: a short end piece is left unmeshed and rep
   CHECK(info.dropped_keel_fraction <= 0.01);
   CHECK(mesh.vertices.col(0).maxCoeff() == Approx(half_length).margin(1e-9));
 
-  // 3 m (3 % of the length) wet beyond the trough: the message names where and how much.
-  try {
-    panelise_below(hull, surface(3.0), Pose{}, {16, 4});
-    FAIL("no error");
-  } catch (const Error& e) {
-    CHECK_THAT(e.what(), Catch::Contains("splits into several pieces"));
-    CHECK_THAT(e.what(), Catch::Contains("more than the 0.01 left unmeshed"));
+}
+
+TEST_CASE("A keel line wet in pieces: each longer piece is meshed, and the volume below the surface is the hull's",
+          "[panelise]") {
+  // The Wigley below a smooth trough deeper than its keel, centred 12 m from the bow: the keel line is dry
+  // over about 6 m, the forefoot wet beyond it (the shape of fig16's level-4 stop, the forefoot wet in a
+  // crest ahead of a dry stretch), the rest wet behind it.
+  const WigleyHull hull;
+  const double half_length = 0.5 * hull.particulars().length;
+  const double draft = hull.particulars().draft;
+  const double centre = half_length - 12.0, width = 6.0, depth = draft + 2.0;
+  const auto trough = [=](double x) {
+    const double d = std::abs(x - centre);
+    return d < width ? -0.5 * depth * (1.0 + std::cos(pi * d / width)) : 0.0;
+  };
+  const SurfaceElevation surface([=](double x, double) { return trough(x); });
+  PanelisationOptions options;
+  options.panels_length = 40;
+  options.panels_girth = 10;
+  PanelisationInfo info;
+  const PanelMesh mesh = panelise_below(hull, surface, Pose{}, options, &info);
+  CHECK(info.dropped_keel_fraction == 0.0);
+  // The dry stretch of the keel: where the trough is below −T.
+  const double dry = width * std::acos(2.0 * draft / depth - 1.0) / pi;  // half its length
+  // No vertex inside it, vertices on both sides, the forefoot's up to the bow.
+  int fore = 0, aft = 0;
+  for (Index v = 0; v < mesh.vertices.rows(); ++v) {
+    const double x = mesh.vertices(v, 0);
+    CHECK_FALSE(std::abs(x - centre) < dry - 1e-6);
+    (x > centre ? fore : aft) += 1;
   }
+  CHECK(fore > 0);
+  CHECK(aft > 0);
+  CHECK(mesh.vertices.col(0).maxCoeff() == Approx(half_length).margin(1e-9));
+  // The top edge lies on the surface.
+  REQUIRE(!mesh.waterline.empty());
+  for (const WaterlineSegment& w : mesh.waterline) {
+    for (const int v : {w.vertex_a, w.vertex_b}) {
+      CHECK(std::abs(mesh.vertices(v, 2) - trough(mesh.vertices(v, 0))) < 1e-9);
+    }
+  }
+  // The volume below the surface, closed by a lid across the mesh's own waterline: Σ z n_z A over the
+  // panels (exact for planar panels at their area centroids) plus, for each port waterline segment,
+  // the lid strip to its starboard image, |Δx| (y_a + y_b) (z_a + z_b) / 2; against
+  // ∫ dx ∫_{−T}^{η} 2 y(x, z) dz of eq. (22) (the midpoint rule on 4000 × 400 points). The pieces' ends
+  // collapse to the keel, where the section's girth vanishes, so the error converges at second order in the
+  // panel size (measured: −5.1, −1.5, −0.33, −0.071 % on 20 × 5 … 160 × 40 panels a side).
+  const auto volume_of = [](const PanelMesh& m) {
+    double v = 0.0;
+    for (Index p = 0; p < m.panel_count(); ++p) v += m.centroids(p, 2) * m.normals(p, 2) * m.areas[p];
+    for (const WaterlineSegment& w : m.waterline) {
+      const Vec3 a = m.vertices.row(w.vertex_a).transpose(), b = m.vertices.row(w.vertex_b).transpose();
+      if (a.y() + b.y() <= 0.0) continue;  // the starboard half's segments: their strips are the port ones'
+      v += std::abs(b.x() - a.x()) * (a.y() + b.y()) * 0.5 * (a.z() + b.z());
+    }
+    return v;
+  };
+  double exact = 0.0, calm_exact = 0.0;
+  constexpr int nx = 4000, nz = 400;
+  const double dx = 2.0 * half_length / nx;
+  for (int i = 0; i < nx; ++i) {
+    const double x = -half_length + (i + 0.5) * dx;
+    for (int k = 0; k < nz; ++k) calm_exact += 2.0 * hull.half_breadth(x, -draft + (k + 0.5) * draft / nz) * draft / nz * dx;
+    const double top = trough(x);
+    if (top <= -draft) continue;
+    const double dz = (top + draft) / nz;
+    for (int k = 0; k < nz; ++k) exact += 2.0 * hull.half_breadth(x, -draft + (k + 0.5) * dz) * dz * dx;
+  }
+  CHECK(exact < calm_exact - 100.0);  // the trough takes a visible part of the hull (157 m³ of 3505)
+  PanelisationOptions finer = options;
+  finer.panels_length *= 2;
+  finer.panels_girth *= 2;
+  const double coarse_error = std::abs(volume_of(mesh) - exact) / exact;
+  const double fine_error = std::abs(volume_of(panelise_below(hull, surface, Pose{}, finer)) - exact) / exact;
+  INFO("volume error " << coarse_error << " on 40 x 10, " << fine_error << " on 80 x 20 panels a side");
+  CHECK(coarse_error < 0.02);
+  CHECK(fine_error < 0.005);
+  CHECK(fine_error < coarse_error / 3.0);
+  // Two pieces a side, each closed at the keel where the keel line crosses the surface: the panels
+  // fall into two connected sets (by shared vertices) per side, joined on the centre plane: two in all.
+  std::vector<int> parent(static_cast<std::size_t>(mesh.vertices.rows()));
+  for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = static_cast<int>(v);
+  const std::function<int(int)> find = [&](int v) {
+    return parent[static_cast<std::size_t>(v)] == v ? v : parent[static_cast<std::size_t>(v)] = find(parent[static_cast<std::size_t>(v)]);
+  };
+  for (Index p = 0; p < mesh.panel_count(); ++p) {
+    for (int c = 1; c < 4; ++c) {
+      if (mesh.panels(p, c) >= 0) parent[static_cast<std::size_t>(find(mesh.panels(p, 0)))] = find(mesh.panels(p, c));
+    }
+  }
+  std::set<int> components;
+  for (Index p = 0; p < mesh.panel_count(); ++p) components.insert(find(mesh.panels(p, 0)));
+  CHECK(components.size() == 2);
 }
 
 TEST_CASE("Deck immersion is reported and the mesh stops at the deck edge", "[panelise]") {

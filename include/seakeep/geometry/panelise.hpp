@@ -38,17 +38,20 @@ struct PanelisationInfo {
   double max_aspect_ratio = 0.0;  ///< largest length/width ratio among the panels
   int triangles = 0;              ///< number of triangular panels
   /// Fraction of the hull's u range over which the keel line is wet but left unmeshed: where it is
-  /// wet in several pieces, only the longest is meshed when the others span at most 1 % of u
-  /// together (e.g. a stern keel wet for a metre aft of a dry stretch); more is an error.
+  /// wet in several pieces, each is meshed on its own stations except those beside the longest that
+  /// span at most 1 % of u each (e.g. a stern keel wet for a metre aft of a dry stretch).
   double dropped_keel_fraction = 0.0;
 };
 
 /// Meshes the part of `hull`, placed at `pose` (earth = pose(hull frame)), that lies below the
 /// cutting surface η. The mesh is in the earth frame, normals out of the body; its top edge lies
 /// on η (to 1e-12 m) and is returned as `PanelMesh::waterline`. Where η is above the deck the mesh
-/// stops at the deck edge and `info->deck_immersed` is set. Throws seakeep::Error when the hull
-/// is entirely dry, or when its keel line is wet in pieces that span more than 1 % of u beside the
-/// longest (PanelisationInfo::dropped_keel_fraction).
+/// stops at the deck edge and `info->deck_immersed` is set. Where the keel line is wet in several
+/// pieces (a forefoot wet in a crest ahead of a dry stretch), each piece gets its own stations,
+/// panels_length strips over them together by their extents in u, at least two a piece, each piece
+/// closed at the keel where it crosses η; pieces of at most 1 % of u beside the longest are left
+/// unmeshed (PanelisationInfo::dropped_keel_fraction). Throws seakeep::Error when the hull is
+/// entirely dry.
 PanelMesh panelise_below(const HullSurface& hull, const SurfaceElevation& eta, const Pose& pose,
                          const PanelisationOptions& options, PanelisationInfo* info = nullptr);
 
