@@ -350,8 +350,20 @@ HalfMesh mesh_half(const HullSurface& hull, const Mesher& mesher, const Panelisa
     piece_stations.push_back(std::move(stations));
     piece_girth.push_back(std::move(girth));
   }
+  // A piece beside the longest whose wetted girth stays below half a girth panel of the largest
+  // station (a keel barely under a crest) would give slivers along the keel whose collocation points
+  // meet their mirror images on the centre plane: it is left unmeshed, as a short piece is.
+  std::size_t longest = 0;
+  for (std::size_t piece = 1; piece < pieces.size(); ++piece) {
+    if (pieces[piece].second - pieces[piece].first > pieces[longest].second - pieces[longest].first) longest = piece;
+  }
   for (std::size_t piece = 0; piece < pieces.size(); ++piece) {
-    mesh_stations(hull, mesher, options, side, max_girth, piece_stations[piece], piece_girth[piece], &out);
+    const std::vector<double>& girth = piece_girth[piece];
+    if (piece != longest && *std::max_element(girth.begin(), girth.end()) < max_girth / (2.0 * options.panels_girth)) {
+      out.dropped_keel += pieces[piece].second - pieces[piece].first;
+      continue;
+    }
+    mesh_stations(hull, mesher, options, side, max_girth, piece_stations[piece], girth, &out);
   }
   return out;
 }

@@ -219,6 +219,17 @@ TEST_CASE("A keel line wet in pieces: a short end piece is left unmeshed and rep
   CHECK(info.dropped_keel_fraction <= 0.01);
   CHECK(mesh.vertices.col(0).maxCoeff() == Approx(half_length).margin(1e-9));
 
+  // A forefoot wet over 10 m but only 2 cm above its keel, beyond a dry stretch: its girth stays below half
+  // a girth panel, so it is left unmeshed too (its slivers along the keel would meet their mirror images).
+  const SurfaceElevation barely([=](double x, double) {
+    return x < half_length - 12.0 ? 0.0 : (x < half_length - 10.0 ? -draft - 0.5 : -draft + 0.02);
+  });
+  PanelisationInfo thin;
+  const PanelMesh without = panelise_below(hull, barely, Pose{}, {16, 4}, &thin);
+  INFO("thin forefoot: mesh ends at x = " << without.vertices.col(0).maxCoeff() << " m; dropped " << thin.dropped_keel_fraction);
+  CHECK(without.vertices.col(0).maxCoeff() <= half_length - 12.0 + 1e-6);
+  CHECK(thin.dropped_keel_fraction > 0.09);
+  CHECK(thin.dropped_keel_fraction < 0.11);
 }
 
 TEST_CASE("A keel line wet in pieces: each longer piece is meshed, and the volume below the surface is the hull's",
