@@ -393,6 +393,18 @@ void mesh_stations(const HullSurface& hull, const Mesher& mesher, const Panelisa
     if (k > 0 && count[k - 1] > 1) count[k - 1] = 1;
     if (k + 1 < stations.size() && count[k + 1] > 1) count[k + 1] = 1;
   }
+  // A stem or stern post (an end station whose section lies on the centre plane) gets no more girth
+  // panels than its neighbour: where it had more, the strip's triangle below the top row joined the
+  // neighbour's keel node to two nodes of the post, a panel lying in the centre plane whose collocation
+  // point meets its mirror image's (a short wetted piece at the bow: fig16 at level 4, t = 34.7 s).
+  const double on_plane = 1e-9 * std::max(1.0, max_girth);
+  for (const std::size_t k : {std::size_t{0}, stations.size() - 1}) {
+    if (stations.size() < 2 || count[k] == 0) continue;
+    const std::size_t next = k == 0 ? 1 : k - 1;
+    if (std::abs(mesher.body_point(stations[k].u, 0.5 * stations[k].v_top).y()) < on_plane) {
+      count[k] = std::min(count[k], std::max(count[next], 1));
+    }
+  }
   // A to-deck mesh (Froude–Krylov and hydrostatics at levels 2–4) gets a node at the calm waterline
   // on every station, and its strips are zipped separately below and above it, so that the mesh
   // clipped at z = 0 has the mean wetted mesh's waterline (the same offsets at the same stations):

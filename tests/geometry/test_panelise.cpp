@@ -323,6 +323,23 @@ TEST_CASE("A keel line wet in pieces: each longer piece is meshed, and the volum
   std::set<int> components;
   for (Index p = 0; p < mesh.panel_count(); ++p) components.insert(find(mesh.panels(p, 0)));
   CHECK(components.size() == 2);
+
+  // On 16 × 4 panels the forefoot piece gets the minimum of two strips: its middle station has one girth
+  // panel (beside the collapsed station at the keel root), and the stem as many: no panel lies in the
+  // centre plane (a triangle from the middle station's keel node to two stem nodes would, and its
+  // collocation point would meet its mirror image's).
+  const PanelMesh coarse = panelise_below(hull, surface, Pose{}, {16, 4});
+  int fore_panels = 0;
+  for (Index p = 0; p < coarse.panel_count(); ++p) {
+    double off_plane = 0.0;
+    for (int c = 0; c < 4; ++c) {
+      if (coarse.panels(p, c) >= 0) off_plane = std::max(off_plane, std::abs(coarse.vertices(coarse.panels(p, c), 1)));
+    }
+    INFO("panel " << p << " at x = " << coarse.centroids(p, 0));
+    CHECK(off_plane > 1e-3);
+    if (coarse.centroids(p, 0) > centre) ++fore_panels;
+  }
+  CHECK(fore_panels > 0);
 }
 
 TEST_CASE("Deck immersion is reported and the mesh stops at the deck edge", "[panelise]") {
