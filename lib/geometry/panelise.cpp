@@ -238,7 +238,6 @@ struct HalfMesh {
   std::vector<WaterlineSegment> waterline;
   double max_aspect_ratio = 0.0;
   bool deck_immersed = false;
-  double dropped_keel = 0.0;  // u extent of short wet keel pieces left unmeshed (wetted_keel_range)
   double worst_length = 0.0;  // of the worst panel: extent along u and along v
   double worst_girth = 0.0;
 };
@@ -316,54 +315,92 @@ std::vector<ZipStep> zip_strip(int na, int nb) {
   return steps;
 }
 
+/// One wetted piece [ua, ub] of the keel line, its strips, and whether it is meshed.
+struct KeelPiece {
+  double ua = 0.0;
+  double ub = 1.0;
+  int strips = 1;
+  bool meshed = true;
+};
+
+/// The stations of a piece on one side (u, v_top, top_on_surface) and their wetted girths.
+std::vector<Station> piece_stations(const Mesher& mesher, const KeelPiece& piece, StationSpacing spacing,
+                                    std::vector<double>* girth) {
+  std::vector<Station> stations(static_cast<std::size_t>(piece.strips) + 1);
+  girth->assign(stations.size(), 0.0);
+  for (std::size_t k = 0; k < stations.size(); ++k) {
+    Station& s = stations[k];
+    s.u = piece.ua + (piece.ub - piece.ua) * station_parameter(static_cast<double>(k) / piece.strips, spacing);
+    s.v_top = mesher.waterline_v(s.u, &s.top_on_surface);
+    (*girth)[k] = s.v_top > 0.0 ? girth_length(mesher, s.u, s.v_top) : 0.0;
+  }
+  return stations;
+}
+
+/// The wetted pieces of the keel line (wetted_keel_ranges), decided once for both sides (the keel
+/// line lies on the centre plane, so the halves meet along it): each gets panels_length strips over
+/// the pieces together, shared by their extents in u, at least two a piece (one piece: panels_length).
+/// A piece beside the longest whose wetted girth stays below half a girth panel of the largest station
+/// on either side (a keel barely under a crest) is not meshed: its slivers along the keel would have
+/// collocation points next to their mirror images on the centre plane. *dropped: the u extent of the
+/// pieces left unmeshed, the short ones of wetted_keel_ranges included.
+std::vector<KeelPiece> keel_pieces(const HullSurface& hull, const std::vector<const Mesher*>& sides,
+                                   const PanelisationOptions& options, double* dropped) {
+  std::vector<KeelPiece> pieces;
+  for (const auto& [ua, ub] : wetted_keel_ranges(*sides.front(), hull, dropped)) pieces.push_back({ua, ub, 1, true});
+  double wetted_u = 0.0;
+  for (const KeelPiece& p : pieces) wetted_u += p.ub - p.ua;
+  for (KeelPiece& p : pieces) {
+    p.strips = pieces.size() == 1 ? options.panels_length
+                                  : std::max(2, static_cast<int>(std::lround(options.panels_length * (p.ub - p.ua) / wetted_u)));
+  }
+  if (pieces.size() == 1) return pieces;
+  std::vector<double> piece_girth(pieces.size(), 0.0);
+  double max_girth = 0.0;
+  std::vector<double> girth;
+  for (const Mesher* side : sides) {
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      (void)piece_stations(*side, pieces[i], options.spacing, &girth);
+      piece_girth[i] = std::max(piece_girth[i], *std::max_element(girth.begin(), girth.end()));
+    }
+  }
+  for (const double g : piece_girth) max_girth = std::max(max_girth, g);
+  std::size_t longest = 0;
+  for (std::size_t i = 1; i < pieces.size(); ++i) {
+    if (pieces[i].ub - pieces[i].ua > pieces[longest].ub - pieces[longest].ua) longest = i;
+  }
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (i != longest && piece_girth[i] < max_girth / (2.0 * options.panels_girth)) {
+      pieces[i].meshed = false;
+      *dropped += pieces[i].ub - pieces[i].ua;
+    }
+  }
+  return pieces;
+}
+
 void mesh_stations(const HullSurface& hull, const Mesher& mesher, const PanelisationOptions& options, double side,
                    double max_girth, std::vector<Station>& stations, const std::vector<double>& girth, HalfMesh* half);
 
-HalfMesh mesh_half(const HullSurface& hull, const Mesher& mesher, const PanelisationOptions& options,
-                   double side) {
+/// One side's half of the mesh over the keel pieces that are meshed; the girth counts are set against
+/// the largest wetted girth of this side over every piece.
+HalfMesh mesh_half(const HullSurface& hull, const Mesher& mesher, const PanelisationOptions& options, double side,
+                   const std::vector<KeelPiece>& pieces) {
   SEAKEEP_VERIFY(options.panels_length >= 1 && options.panels_girth >= 1,
                  "panelisation: panels_length and panels_girth must be at least 1, got {} and {}",
                  options.panels_length, options.panels_girth);
   HalfMesh out;
-  const std::vector<std::pair<double, double>> pieces = wetted_keel_ranges(mesher, hull, &out.dropped_keel);
-  // Each wetted piece of the keel line gets its own stations: panels_length strips over the pieces
-  // together, shared by their extents in u, at least two a piece (one piece: panels_length, as before).
-  double wetted_u = 0.0;
-  for (const auto& [ua, ub] : pieces) wetted_u += ub - ua;
-  std::vector<std::vector<Station>> piece_stations;
-  std::vector<std::vector<double>> piece_girth;
+  std::vector<std::vector<Station>> stations(pieces.size());
+  std::vector<std::vector<double>> girth(pieces.size());
   double max_girth = 0.0;
-  for (const auto& [ua, ub] : pieces) {
-    const int nu = pieces.size() == 1
-                       ? options.panels_length
-                       : std::max(2, static_cast<int>(std::lround(options.panels_length * (ub - ua) / wetted_u)));
-    std::vector<Station> stations(static_cast<std::size_t>(nu) + 1);
-    std::vector<double> girth(stations.size());
-    for (std::size_t k = 0; k < stations.size(); ++k) {
-      Station& s = stations[k];
-      s.u = ua + (ub - ua) * station_parameter(static_cast<double>(k) / nu, options.spacing);
-      s.v_top = mesher.waterline_v(s.u, &s.top_on_surface);
-      if (!s.top_on_surface) out.deck_immersed = true;
-      girth[k] = s.v_top > 0.0 ? girth_length(mesher, s.u, s.v_top) : 0.0;
-      max_girth = std::max(max_girth, girth[k]);
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    stations[i] = piece_stations(mesher, pieces[i], options.spacing, &girth[i]);
+    for (std::size_t k = 0; k < stations[i].size(); ++k) {
+      if (!stations[i][k].top_on_surface && pieces[i].meshed) out.deck_immersed = true;
+      max_girth = std::max(max_girth, girth[i][k]);
     }
-    piece_stations.push_back(std::move(stations));
-    piece_girth.push_back(std::move(girth));
   }
-  // A piece beside the longest whose wetted girth stays below half a girth panel of the largest
-  // station (a keel barely under a crest) would give slivers along the keel whose collocation points
-  // meet their mirror images on the centre plane: it is left unmeshed, as a short piece is.
-  std::size_t longest = 0;
-  for (std::size_t piece = 1; piece < pieces.size(); ++piece) {
-    if (pieces[piece].second - pieces[piece].first > pieces[longest].second - pieces[longest].first) longest = piece;
-  }
-  for (std::size_t piece = 0; piece < pieces.size(); ++piece) {
-    const std::vector<double>& girth = piece_girth[piece];
-    if (piece != longest && *std::max_element(girth.begin(), girth.end()) < max_girth / (2.0 * options.panels_girth)) {
-      out.dropped_keel += pieces[piece].second - pieces[piece].first;
-      continue;
-    }
-    mesh_stations(hull, mesher, options, side, max_girth, piece_stations[piece], girth, &out);
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (pieces[i].meshed) mesh_stations(hull, mesher, options, side, max_girth, stations[i], girth[i], &out);
   }
   return out;
 }
@@ -547,19 +584,19 @@ PanelMesh panelise_impl(const HullSurface& hull, const SurfaceElevation& eta, co
   for (int attempt = 0;; ++attempt) {
     std::vector<HalfMesh> halves;
     const Mesher port(hull, eta, pose, 1.0, to_deck);
-    halves.push_back(mesh_half(hull, port, options, 1.0));
-    if (!options.half) {
-      const Mesher starboard(hull, eta, pose, -1.0, to_deck);
-      halves.push_back(mesh_half(hull, starboard, options, -1.0));
-    }
+    const Mesher starboard(hull, eta, pose, -1.0, to_deck);
+    std::vector<const Mesher*> sides = {&port};
+    if (!options.half) sides.push_back(&starboard);
+    double dropped = 0.0;
+    const std::vector<KeelPiece> pieces = keel_pieces(hull, sides, options, &dropped);
+    halves.push_back(mesh_half(hull, port, options, 1.0, pieces));
+    if (!options.half) halves.push_back(mesh_half(hull, starboard, options, -1.0, pieces));
     double worst = 0.0;
     double lu = 0.0;
     double lv = 0.0;
     bool deck = false;
-    double dropped = 0.0;
     for (const auto& h : halves) {
       deck = deck || h.deck_immersed;
-      dropped = std::max(dropped, h.dropped_keel);
       if (h.max_aspect_ratio > worst) {
         worst = h.max_aspect_ratio;
         lu = h.worst_length;

@@ -340,6 +340,29 @@ TEST_CASE("A keel line wet in pieces: each longer piece is meshed, and the volum
     if (coarse.centroids(p, 0) > centre) ++fore_panels;
   }
   CHECK(fore_panels > 0);
+
+  // Heeled 8° (the two sides' wetted girths differ): the sides decide the pieces together, so the halves
+  // meet along the whole keel line. The only edges of one panel are the waterline segments.
+  Vec6 heel = Vec6::Zero();
+  heel[3] = 8.0 * pi / 180.0;
+  const PanelMesh heeled = panelise_below(hull, surface, Pose::from_displacements(heel), {16, 4});
+  std::map<std::pair<int, int>, int> edges;
+  for (Index p = 0; p < heeled.panel_count(); ++p) {
+    const int corners = heeled.panels(p, 3) >= 0 ? 4 : 3;
+    for (int c = 0; c < corners; ++c) {
+      const int a = heeled.panels(p, c), b = heeled.panels(p, (c + 1) % corners);
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  std::set<std::pair<int, int>> open, waterline;
+  for (const auto& [edge, uses] : edges) {
+    if (uses == 1) open.insert(edge);
+  }
+  for (const WaterlineSegment& w : heeled.waterline) waterline.insert({std::min(w.vertex_a, w.vertex_b), std::max(w.vertex_a, w.vertex_b)});
+  CHECK(open == waterline);
+  double fore_x = -half_length;
+  for (Index v = 0; v < heeled.vertices.rows(); ++v) fore_x = std::max(fore_x, heeled.vertices(v, 0));
+  CHECK(fore_x > centre + width);  // the forefoot piece is there
 }
 
 TEST_CASE("Deck immersion is reported and the mesh stops at the deck edge", "[panelise]") {

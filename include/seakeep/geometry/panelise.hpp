@@ -39,7 +39,8 @@ struct PanelisationInfo {
   int triangles = 0;              ///< number of triangular panels
   /// Fraction of the hull's u range over which the keel line is wet but left unmeshed: where it is
   /// wet in several pieces, each is meshed on its own stations except those beside the longest that
-  /// span at most 1 % of u each (e.g. a stern keel wet for a metre aft of a dry stretch).
+  /// span at most 1 % of u each (e.g. a stern keel wet for a metre aft of a dry stretch) or stay
+  /// thinner than half a girth panel.
   double dropped_keel_fraction = 0.0;
 };
 
@@ -49,9 +50,10 @@ struct PanelisationInfo {
 /// stops at the deck edge and `info->deck_immersed` is set. Where the keel line is wet in several
 /// pieces (a forefoot wet in a crest ahead of a dry stretch), each piece gets its own stations,
 /// panels_length strips over them together by their extents in u, at least two a piece, each piece
-/// closed at the keel where it crosses η; pieces of at most 1 % of u beside the longest are left
-/// unmeshed (PanelisationInfo::dropped_keel_fraction). Throws seakeep::Error when the hull is
-/// entirely dry.
+/// closed at the keel where it crosses η; pieces beside the longest that span at most 1 % of u, or
+/// whose wetted girth stays below half a girth panel on both sides, are left unmeshed
+/// (PanelisationInfo::dropped_keel_fraction). The two sides share these decisions, so that the halves
+/// meet along the keel line. Throws seakeep::Error when the hull is entirely dry.
 PanelMesh panelise_below(const HullSurface& hull, const SurfaceElevation& eta, const Pose& pose,
                          const PanelisationOptions& options, PanelisationInfo* info = nullptr);
 
