@@ -802,56 +802,6 @@ void BodyNonlinearSolver::restore_state(StateReader& in) {
   timings_ = timings;
 }
 
-Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eigen::VectorXd& sigma, const Points& points,
-                                     bool mirror) {
-  SEAKEEP_VERIFY(sigma.size() == mesh.panel_count(), "rankine_potential_at: {} source strengths for {} panels",
-                 sigma.size(), mesh.panel_count());
-  constexpr double inv_4pi = 1.0 / (4.0 * pi);
-  // The panels' plane data once, not per point (green::RankinePanel: the same values).
-  std::vector<green::RankinePanel> panels;
-  panels.reserve(static_cast<std::size_t>(mesh.panel_count()));
-  for (Index j = 0; j < mesh.panel_count(); ++j) {
-    Vec3 corners[4];
-    const int k = mesh.corner_count(j);
-    for (int c = 0; c < k; ++c) corners[c] = mesh.corner(j, c);
-    panels.emplace_back(corners, k);
-  }
-  // Mirror symmetry in y = 0 (the points and the panels both symmetric): the point i′ = m[i] sees
-  // panel j′ = mm[j] as i sees j, so its sum is Σ_j σ_j′ P(i, j), from the same evaluations.
-  std::vector<Index> m, mm;
-  if (mirror) {
-    m = surface_mirror_map(points, nullptr);
-    if (!m.empty()) {
-      Points centroids(mesh.panel_count(), 3);
-      for (Index j = 0; j < mesh.panel_count(); ++j) centroids.row(j) = panels[static_cast<std::size_t>(j)].centroid().transpose();
-      mm = surface_mirror_map(centroids, &mesh.normals);
-    }
-  }
-  const bool mirrored = !m.empty() && !mm.empty();
-  std::vector<Index> rows;  // the points evaluated: all, or one of each mirror pair
-  for (Index i = 0; i < points.rows(); ++i) {
-    if (!mirrored || m[static_cast<std::size_t>(i)] >= i) rows.push_back(i);
-  }
-  Eigen::VectorXd out(points.rows());
-#pragma omp parallel for schedule(static)
-  for (std::size_t row = 0; row < rows.size(); ++row) {
-    const Index i = rows[row];
-    const Index i_image = mirrored ? m[static_cast<std::size_t>(i)] : i;
-    const Vec3 p = points.row(i).transpose();
-    double sum = 0.0, sum_image = 0.0;
-    for (Index j = 0; j < mesh.panel_count(); ++j) {
-      const green::RankinePanel& panel = panels[static_cast<std::size_t>(j)];
-      const double direct = panel.influence(p).potential;
-      const double image = panel.image_influence(p).potential;
-      sum += sigma[j] * (-inv_4pi * (direct - image));
-      if (i_image != i) sum_image += sigma[mm[static_cast<std::size_t>(j)]] * (-inv_4pi * (direct - image));
-    }
-    out[i] = sum;
-    if (i_image != i) out[i_image] = sum_image;
-  }
-  return out;
-}
-
 namespace {
 
 /// One target's fit in carry_to_points: its neighbours (nearest first, the first k used), its

@@ -226,6 +226,17 @@ void ConvolutionHistory::prefill(int last_lag) {
   for (int lag = options_.cache ? 1 : last_lag; lag >= 1 && lag <= last_lag; ++lag) compute(lag);
 }
 
+// The adaptive rule where the source panel is large against its image distance from p (the top
+// cell of adaptive_panel_rule exceeds near_adaptive_threshold × its acceptance size).
+bool ConvolutionHistory::needs_adaptive(Index j, const Vec3& p, double shift) const {
+  const auto& v = source_corners_[static_cast<std::size_t>(j)];
+  const double side = std::max({(v[1] - v[0]).norm(), (v[2] - v[3]).norm(), (v[3] - v[0]).norm(), (v[2] - v[1]).norm()});
+  const Vec3 c = 0.25 * (v[0] + v[1] + v[2] + v[3]);
+  const double dx = p.x() - c.x() + shift, dy = p.y() - c.y(), dz = p.z() + c.z();
+  const double rho = std::max(std::sqrt(dx * dx + dy * dy + dz * dz) - source_radius_[static_cast<std::size_t>(j)], -p.z());
+  return side > options_.near_adaptive_threshold * options_.near_resolution * rho;
+}
+
 void ConvolutionHistory::compute(int lag) {
   SEAKEEP_VERIFY(lag >= 1 && lag <= options_.steps, "convolution history: lag {} outside 1..{}", lag, options_.steps);
   const auto l = static_cast<std::size_t>(lag);
@@ -254,16 +265,6 @@ void ConvolutionHistory::compute(int lag) {
   };
   const bool near_rule = !source_radius_.empty();
   const bool adaptive = options_.near_adaptive;
-  // The adaptive rule where the source panel is large against its image distance from p (the
-  // top cell of adaptive_panel_rule exceeds near_adaptive_threshold × its acceptance size).
-  const auto needs_adaptive = [&](Index j, const Vec3& p, double dx_shift) {
-    const auto& v = source_corners_[static_cast<std::size_t>(j)];
-    const double side = std::max({(v[1] - v[0]).norm(), (v[2] - v[3]).norm(), (v[3] - v[0]).norm(), (v[2] - v[1]).norm()});
-    const Vec3 c = 0.25 * (v[0] + v[1] + v[2] + v[3]);
-    const double dx = p.x() - c.x() + dx_shift, dy = p.y() - c.y(), dz = p.z() + c.z();
-    const double rho = std::max(std::sqrt(dx * dx + dy * dy + dz * dz) - source_radius_[static_cast<std::size_t>(j)], -p.z());
-    return side > options_.near_adaptive_threshold * options_.near_resolution * rho;
-  };
   std::size_t extra = 0;
 #pragma omp parallel for schedule(static) reduction(+ : extra)
   for (Index j = 0; j < ns; ++j) {
@@ -346,6 +347,62 @@ void ConvolutionHistory::compute(int lag) {
   } else {
     held_lag_ = lag;
   }
+}
+
+Eigen::MatrixXd ConvolutionHistory::field_potential(const Points& points, int lag) {
+  SEAKEEP_VERIFY(lag >= 1 && lag <= options_.steps, "convolution history: lag {} outside 1..{}", lag, options_.steps);
+  const Index n = panels_.size();
+  const Index ns = panels_.source_count();
+  const Index k_count = points.rows();
+  const double t = lag * options_.dt;
+  const double shift = options_.speed * t;  // as compute(): x_p − x_q gains U t
+  const double g = options_.g;
+  constexpr double inv_4pi = 1.0 / (4.0 * pi);
+  const auto kernel = [&](double r, double z) {
+    return options_.kernel_table != nullptr ? options_.kernel_table->evaluate(r, z, t, g) : green::transient_green(r, z, t, g);
+  };
+  const bool near_rule = !source_radius_.empty();
+  Eigen::MatrixXd out(k_count, ns);
+  std::size_t extra = 0;
+  // compute()'s potential rows with the point p in place of a collocation point.
+#pragma omp parallel for schedule(static) reduction(+ : extra)
+  for (Index j = 0; j < ns; ++j) {
+    const Vec3 q = j < n ? Vec3(panels_.collocation.row(j).transpose()) : Vec3(panels_.lid_collocation.row(j - n).transpose());
+    const double weight = -inv_4pi * (j < n ? panels_.areas[j] : panels_.lid_areas[j - n]);
+    const double near2 = near_rule ? std::pow(options_.near_ratio * source_radius_[static_cast<std::size_t>(j)], 2) : 0.0;
+    for (Index i = 0; i < k_count; ++i) {
+      const Vec3 p = points.row(i).transpose();
+      const double dx0 = p.x() - q.x() + shift, dy0 = p.y() - q.y(), z0 = p.z() + q.z();
+      const bool near = near_rule && dx0 * dx0 + dy0 * dy0 + z0 * z0 < near2;
+      const bool by_adaptive = near && options_.near_adaptive && needs_adaptive(j, p, shift);
+      if (by_adaptive || (near && options_.near_quadrature > 1)) {
+        double sum = 0.0;
+        const auto add = [&](const Vec3& s, double w) {
+          sum += w * kernel(std::hypot(p.x() - s.x() + shift, p.y() - s.y()), p.z() + s.z()).Gf_t;
+        };
+        if (by_adaptive) {
+          extra += detail::adaptive_panel_rule(source_corners_[static_cast<std::size_t>(j)], p, shift,
+                                               options_.near_resolution, add);
+        } else {
+          for (const Eigen::Vector4d& s : source_points_[static_cast<std::size_t>(j)]) add(s.head<3>(), s[3]);
+          extra += source_points_[static_cast<std::size_t>(j)].size();
+        }
+        out(i, j) = -inv_4pi * sum;
+      } else {
+        out(i, j) = weight * kernel(std::hypot(dx0, dy0), z0).Gf_t;
+      }
+    }
+  }
+  // The waterline line integral, as in compute().
+  for (std::size_t s = 0; s < line_panel_.size(); ++s) {
+    const Vec3& c = line_point_[s];
+    for (Index i = 0; i < k_count; ++i) {
+      const double dx = points(i, 0) - c.x() + shift, dy = points(i, 1) - c.y();
+      out(i, line_panel_[s]) += line_weight_[s] * kernel(std::hypot(dx, dy), points(i, 2)).Gf_t;
+    }
+  }
+  evaluations_ += static_cast<std::size_t>(k_count) * (static_cast<std::size_t>(ns) + line_panel_.size()) + extra;
+  return out;
 }
 
 MemoryConvolution::MemoryConvolution(ConvolutionHistory& history, Index columns, int block_size)

@@ -70,6 +70,7 @@ StepPotential TransientSolver::step(const Eigen::VectorXd& normal_velocity) {
   out.impulsive = rankine_.potential * sigma_v;
   out.memory = rankine_.potential * sigma_m + memory_phi.head(n);
   if (moving) out.gradient_x = rankine_.gradient_x * sigma + memory_x;
+  if (field_points_.rows() > 0) out.field = field_potential(sigma, M);
   if (history_.options().block_size > 1) {
     memory_.push(sigma, (M == 0 ? 0.5 : 1.0) * dt);
   } else {
@@ -77,6 +78,36 @@ StepPotential TransientSolver::step(const Eigen::VectorXd& normal_velocity) {
   }
   ++steps_;
   return out;
+}
+
+void TransientSolver::set_field_points(const Points& points) {
+  for (Index i = 0; i < points.rows(); ++i) {
+    if (!points.row(i).allFinite() || points(i, 2) > 0.0) {
+      throw ParameterError(fmt::format("transient solver: field point {} at ({}, {}, {}) m: must be finite and at or "
+                                       "below the mean free surface z = 0",
+                                       i, points(i, 0), points(i, 1), points(i, 2)));
+    }
+  }
+  field_points_ = points;
+  field_coefficients_.assign(static_cast<std::size_t>(history_.options().steps) + 1, Eigen::MatrixXd());
+}
+
+Eigen::VectorXd TransientSolver::field_potential(const Eigen::VectorXd& sigma, int M) {
+  const Index n = panels_.size();
+  const Index ns = panels_.source_count();
+  Eigen::VectorXd phi = rankine_potential_at(panels_.mesh, sigma.head(n), field_points_, false);
+  if (ns > n) phi += rankine_potential_at(panels_.lid_mesh, sigma.tail(ns - n), field_points_, false);
+  const double dt = history_.options().dt;
+  for (int m = 0; m < M; ++m) {
+    Eigen::MatrixXd& c = field_coefficients_[static_cast<std::size_t>(M - m)];
+    if (c.size() == 0) c = history_.field_potential(field_points_, M - m);
+    if (history_.options().block_size > 1) {
+      phi.noalias() += c * memory_.weighted(m).col(0);  // w_m σ^m as the memory sums take it
+    } else {
+      phi.noalias() += (m == 0 ? 0.5 : 1.0) * dt * (c * sigma_[static_cast<std::size_t>(m)]);
+    }
+  }
+  return phi;
 }
 
 void TransientSolver::save_state(StateWriter& out) const {

@@ -287,8 +287,9 @@ class InterruptGuard {
 
 /// Version of the checkpoint layout (the sections below and those of the layers). 2: the panel
 /// source strengths σ of levels 1–2 and the state of levels 3–4. 3: the level-3 solver's far-history
-/// coarsening (T_far, stride).
-constexpr std::int64_t checkpoint_format = 3;
+/// coarsening (T_far, stride). 4: φ and ∂φ/∂z at the field points of every level (rvel2 = V_D), no
+/// longer the previous rw2 sample.
+constexpr std::int64_t checkpoint_format = 4;
 constexpr std::int64_t byte_order_mark = 0x0102030405060708;
 
 }  // namespace
@@ -401,10 +402,11 @@ int run_case(const RunArgs& args, std::ostream& log) {
   const Vec3 probe = c.probe ? *c.probe : Vec3(0.5 * p.length, 0.0, -p.draft);  // FP, keel
   const double probe_height = probe.z();
   const double probe_dx = 1e-4 * p.length;  // levels 3–4: the x step of rw2's ∂φ/∂x (below)
-  if (c.level >= 3) {
-    // Levels 3–4: rw2's φ at one point fixed in the ship frame, the centroid of the mean wetted
-    // panel nearest to the probe's waterline point (the point levels 1–2 take on the mean hull), by
-    // eq. (12) at the point whether or not a wetted panel lies near it (probe_rate.hpp).
+  {
+    // The disturbance at one point fixed in the ship frame, the centroid of the mean wetted panel
+    // nearest to the probe's waterline point (where levels 1–2 take rw2 from the panel), by eq. (12)
+    // at the point: rvel2 = ∂φ/∂z there at every level (the paper's V_D, Singh & Sen 2007 below
+    // eq. 26), and at levels 3–4 rw2's φ whether or not a wetted panel lies near it (probe_rate.hpp).
     geometry::PanelisationOptions mean_options = setup.wetted_mesh;
     mean_options.half = false;
     const geometry::PanelMesh mean = geometry::panelise_wetted(*setup.hull, mean_options);
@@ -422,11 +424,13 @@ int run_case(const RunArgs& args, std::ostream& log) {
     // mean of both sides of the source sheet (they differ by σ n_x / 2 where the normal has an x part).
     const Vec3 n = mean.normals.row(best).transpose();
     const Vec3 centre = centroids.row(best).transpose() + 2.0 * probe_dx * n;
-    setup.field_points.resize(3, 3);
+    setup.field_points.resize(c.level >= 3 ? 3 : 1, 3);  // levels 1–2 take rw2 from the panel
     setup.field_points.row(0) = centre.transpose();
-    setup.field_points.row(1) = (centre + probe_dx * Vec3::UnitX()).transpose();
-    setup.field_points.row(2) = (centre - probe_dx * Vec3::UnitX()).transpose();
-    setup.field_normals = n.transpose().replicate(3, 1);
+    if (c.level >= 3) {
+      setup.field_points.row(1) = (centre + probe_dx * Vec3::UnitX()).transpose();
+      setup.field_points.row(2) = (centre - probe_dx * Vec3::UnitX()).transpose();
+    }
+    setup.field_normals = n.transpose().replicate(setup.field_points.rows(), 1);
   }
 
   fs::create_directories(args.out);
@@ -434,8 +438,6 @@ int run_case(const RunArgs& args, std::ostream& log) {
   std::ofstream series;
 
   std::vector<std::vector<double>> data(n_columns);
-  double previous_rw2 = std::numeric_limits<double>::quiet_NaN();
-  double previous_t = 0.0;
   int nearest_panel = -1;
   ProbeRate probe_rate;  // levels 3–4: rw2's ∂φ/∂t (probe_rate.hpp)
   const double h = 1e-4;
@@ -494,8 +496,6 @@ int run_case(const RunArgs& args, std::ostream& log) {
     w.put(t);
     w.put(static_cast<std::int64_t>(series.tellp()));
     w.put(static_cast<std::int64_t>(sample_index));
-    w.put(previous_rw2);
-    w.put(previous_t);
     w.put(static_cast<std::int64_t>(nearest_panel));
     probe_rate.save(w);
     for (const std::vector<double>& column : data) w.put(column);
@@ -542,8 +542,6 @@ int run_case(const RunArgs& args, std::ostream& log) {
     (void)in.get_double();
     const std::int64_t offset = in.get_int();
     sample_index = static_cast<int>(in.get_int());
-    previous_rw2 = in.get_double();
-    previous_t = in.get_double();
     nearest_panel = static_cast<int>(in.get_int());
     probe_rate.restore(in);
     for (std::vector<double>& column : data) column = in.get_doubles();
@@ -661,7 +659,8 @@ int run_case(const RunArgs& args, std::ostream& log) {
     }
     // Disturbance elevation Z_D = −(1/g) ∂φ/∂t (linear), taken at the centroid of the wetted panel
     // nearest to the probe's waterline point (an approximation: φ is known on the panels, not on the
-    // free surface); its rate V_D = ∂φ/∂z = dZ_D/dt by the linear free-surface condition, differenced.
+    // free surface); V_D = ∂φ/∂z at the field point beside that panel (the paper's, Singh & Sen 2007
+    // below eq. 26; not the ship-frame rate of Z_D, which differs from it at speed and off z = 0).
     if (s.panel_potential != nullptr && s.panel_potential->collocation != nullptr) {
       const Points& cp = *s.panel_potential->collocation;
       // At levels 1–2 the panels never change and the search runs once; at level 3 the hull is
@@ -687,9 +686,7 @@ int run_case(const RunArgs& args, std::ostream& log) {
         dphi_dt = probe_rate.update(f[0], s.t, dphi_dt + setup.speed * dphi_dx) - setup.speed * dphi_dx;
       }
       r.rw2 = -dphi_dt / c.g;
-      r.rvel2 = std::isnan(previous_rw2) || s.t <= previous_t ? 0.0 : (r.rw2 - previous_rw2) / (s.t - previous_t);
-      previous_rw2 = r.rw2;
-      previous_t = s.t;
+      if (s.panel_potential->field_vertical_velocity.size() > 0) r.rvel2 = s.panel_potential->field_vertical_velocity[0];
     }
     const double slam = post::slam_pressure(r.velocity(), c.slam_coefficient, c.rho);
     const double row[n_columns] = {s.t, s.displacement[0], s.displacement[1], s.displacement[2], s.displacement[3],

@@ -450,9 +450,14 @@ void BodyNonlinearForceModel::accept(const BodyState& state) {
     // φ at the field points (ship frame), in the frame the surfaces were solved in (level 4: mapped),
     // and at z = 0 there where the point lies above the free surface (level 4: the incident one): the
     // free surface's value below it, not eq. (12) above z = 0, where its memory kernel does not hold.
+    // With each point's vertical stencil for ∂φ/∂z (forces::vertical_stencil; the point above stops at
+    // the free surface, the mapped z′ = 0 at level 4), steps of 1e-4 L.
     Points solved = options_.field_points;
     for (Index i = 0; i < solved.rows(); ++i) solved(i, 2) = std::min(solved(i, 2) - eta(solved(i, 0), solved(i, 1)), 0.0);
-    panel_.field_potential = solver_.potential_at(solved, options_.field_normals);
+    const Points stencil = vertical_stencil(solved, 1e-4 * std::max(1.0, o.hull->particulars().length));
+    const Points normals = options_.field_normals.replicate(3, 1);
+    stencil_values(stencil, solver_.potential_at(stencil, normals), panel_.field_potential,
+                   panel_.field_vertical_velocity);
   }
   const Eigen::MatrixXd known = known_rates(state);
   dphi_dt_known_ = rate + solver_.impulsive_potential(known.col(0) + known.col(1));
@@ -587,6 +592,7 @@ void BodyNonlinearForceModel::save_state(StateWriter& out) const {
   out.put(eta_slope_);
   out.put(panel_.gradient);
   out.put(panel_.field_potential);
+  out.put(panel_.field_vertical_velocity);
   out.put(static_cast<std::int64_t>(previous_.size()));
   for (const Accepted& a : previous_) {
     out.put(Eigen::MatrixXd(a.pose.rotation));
@@ -653,6 +659,8 @@ void BodyNonlinearForceModel::restore_state(StateReader& in) {
   const Eigen::MatrixXd gradient = in.get_matrix();
   const Eigen::VectorXd field_potential =
       in.get_matrix("phi at the field points", options_.field_points.rows(), 1);
+  const Eigen::VectorXd field_vertical_velocity =
+      in.get_matrix("dphi/dz at the field points", options_.field_points.rows(), 1);
   if (gradient.rows() != 0 && (gradient.rows() != n || gradient.cols() != 3)) {
     throw CheckpointError(fmt::format("{}: the panel gradient is {} × {} for {} panels", in.what(), gradient.rows(),
                                       gradient.cols(), n));
@@ -729,6 +737,7 @@ void BodyNonlinearForceModel::restore_state(StateReader& in) {
   eta_slope_ = eta_slope;
   panel_.gradient = gradient;
   panel_.field_potential = field_potential;
+  panel_.field_vertical_velocity = field_vertical_velocity;
 }
 
 BodyNonlinearProfile BodyNonlinearForceModel::profile() const {

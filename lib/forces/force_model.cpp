@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <seakeep/forces/force_model.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <seakeep/core/error.hpp>
@@ -18,6 +19,32 @@ namespace {
 void ForceModel::save_state(StateWriter& /*out*/) const { no_checkpoint(level()); }
 
 void ForceModel::restore_state(StateReader& /*in*/) { no_checkpoint(level()); }
+
+Points vertical_stencil(const Points& points, double h) {
+  SEAKEEP_VERIFY(std::isfinite(h) && h > 0.0, "field points: vertical step {} m must be positive", h);
+  const Index k = points.rows();
+  Points out(3 * k, 3);
+  out.topRows(k) = points;
+  out.middleRows(k, k) = points;
+  out.bottomRows(k) = points;
+  for (Index i = 0; i < k; ++i) {
+    out(k + i, 2) = std::min(points(i, 2) + h, 0.0);
+    out(2 * k + i, 2) = points(i, 2) - h;
+  }
+  return out;
+}
+
+void stencil_values(const Points& stencil, const Eigen::VectorXd& phi, Eigen::VectorXd& potential,
+                    Eigen::VectorXd& dphi_dz) {
+  SEAKEEP_VERIFY(stencil.rows() % 3 == 0 && phi.size() == stencil.rows(),
+                 "field points: {} values for a stencil of {} points", phi.size(), stencil.rows());
+  const Index k = stencil.rows() / 3;
+  potential = phi.head(k);
+  dphi_dz.resize(k);
+  for (Index i = 0; i < k; ++i) {
+    dphi_dz[i] = (phi[k + i] - phi[2 * k + i]) / (stencil(k + i, 2) - stencil(2 * k + i, 2));
+  }
+}
 
 std::string_view to_string(Level level) {
   switch (level) {

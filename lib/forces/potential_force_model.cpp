@@ -57,6 +57,18 @@ PotentialForceModel::PotentialForceModel(const PotentialModelOptions& options)
   history.near_adaptive = options.near_adaptive;
   solver_ = std::make_unique<bem::TransientSolver>(wetted_, history);
   const bem::BemPanels& panels = solver_->panels();
+  for (Index i = 0; i < options.field_points.rows(); ++i) {
+    if (!options.field_points.row(i).allFinite() || options.field_points(i, 2) > 0.0) {
+      throw ParameterError(fmt::format("level {}: field point {} at ({}, {}, {}) m must be finite and in the water, at "
+                                       "or below the mean free surface z = 0",
+                                       static_cast<int>(level_), i, options.field_points(i, 0),
+                                       options.field_points(i, 1), options.field_points(i, 2)));
+    }
+  }
+  if (options.field_points.rows() > 0) {
+    field_stencil_ = vertical_stencil(options.field_points, 1e-4 * std::max(1.0, options.hull->particulars().length));
+    solver_->set_field_points(field_stencil_);
+  }
   modes_ = bem::mode_normals(panels, cog);
   weights_ = (modes_.array().colwise() * panels.areas.array()).matrix();
   steady_vn_ = Eigen::VectorXd::Zero(panels.size());
@@ -157,6 +169,7 @@ void PotentialForceModel::accept(const BodyState& state) {
   panel_memory_.push_back(sp.memory);
   panel_.potential = sp.impulsive + sp.memory;
   panel_.sigma = sp.sigma;
+  if (field_stencil_.rows() > 0) stencil_values(field_stencil_, sp.field, panel_.field_potential, panel_.field_vertical_velocity);
   dphi_dt_known_ = dmem;
   if (options_.wave) dphi_dt_known_ -= solver_->impulsive_potential(incident_normal_acceleration(state.t));
   if (speed_ != 0.0) {
@@ -254,6 +267,8 @@ void PotentialForceModel::save_state(StateWriter& out) const {
   out.put(panel_.dphi_dt);
   out.put(panel_.sigma);
   out.put(dphi_dt_known_);
+  out.put(panel_.field_potential);
+  out.put(panel_.field_vertical_velocity);
   solver_->save_state(out);
 }
 
@@ -278,6 +293,15 @@ void PotentialForceModel::restore_state(StateReader& in) {
   Eigen::VectorXd dphi_dt = in.get_matrix("the panel dphi/dt", n, 1);
   Eigen::VectorXd sigma = in.get_matrix("the panel source strengths", n, 1);
   Eigen::VectorXd known = in.get_matrix("the panel dphi/dt without the radiation impulsive part", n, 1);
+  // The field values: one per field point, none before the first accepted step.
+  const Eigen::MatrixXd field = in.get_matrix();
+  const Eigen::MatrixXd field_dz = in.get_matrix();
+  const Index k = options_.field_points.rows();
+  if ((field.size() != 0 && (field.rows() != k || field.cols() != 1)) || field_dz.rows() != field.rows() ||
+      field_dz.cols() != field.cols()) {
+    throw CheckpointError(fmt::format("{}: {} × {} field potentials and {} × {} vertical velocities for {} field points",
+                                      in.what(), field.rows(), field.cols(), field_dz.rows(), field_dz.cols(), k));
+  }
   solver_->restore_state(in);
   if (static_cast<std::size_t>(solver_->steps_taken()) != projection.size()) {
     throw CheckpointError(fmt::format("{}: the force model has {} accepted steps but its solver {}: the checkpoint is "
@@ -291,6 +315,8 @@ void PotentialForceModel::restore_state(StateReader& in) {
   panel_.dphi_dt = std::move(dphi_dt);
   panel_.sigma = std::move(sigma);
   dphi_dt_known_ = std::move(known);
+  panel_.field_potential = field.size() != 0 ? Eigen::VectorXd(field.col(0)) : Eigen::VectorXd();
+  panel_.field_vertical_velocity = field.size() != 0 ? Eigen::VectorXd(field_dz.col(0)) : Eigen::VectorXd();
 }
 
 std::unique_ptr<ForceModel> make_force_model(const PotentialModelOptions& options) {

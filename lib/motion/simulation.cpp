@@ -217,6 +217,7 @@ Prepared prepare(const SimulationSetup& s) {
     fine_panels = model->fine_panels();
     p.model = std::move(model);
   } else {
+    o.field_points = s.field_points;
     auto model = std::make_unique<forces::PotentialForceModel>(o);
     fine_panels = model->fine_panels();
     p.model = std::move(model);

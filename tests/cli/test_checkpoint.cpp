@@ -199,14 +199,14 @@ TEST_CASE("seakeep run --resume: a checkpoint of another case or level, or none,
   const std::size_t format_at = at + magic.size() + 1;
   std::int64_t format = 0;
   std::memcpy(&format, older.data() + format_at, sizeof format);
-  CHECK(format == 3);
-  format = 2;
+  CHECK(format == 4);
+  format = 3;
   std::memcpy(older.data() + format_at, &format, sizeof format);
   write_file_atomically(ckpt, older);
   cli::RunArgs l3_resume = l3;
   l3_resume.stop_after = 0;
   l3_resume.resume = true;
-  CHECK_THROWS_WITH(cli::run_case(l3_resume, log), Catch::Contains("checkpoint format 2, this seakeep reads format 3"));
+  CHECK_THROWS_WITH(cli::run_case(l3_resume, log), Catch::Contains("checkpoint format 3, this seakeep reads format 4"));
 }
 
 TEST_CASE("seakeep run: Ctrl-C (SIGINT) or SIGTERM writes a checkpoint and exits 130 or 143, and --resume completes the run",

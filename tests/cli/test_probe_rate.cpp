@@ -103,7 +103,7 @@ TEST_CASE("seakeep run at level 3: rw2 stays of level 1's size while the bow is 
   CHECK(wet <= 2.0 * level1);  // measured 2.76 m at the re-entries, where the hull passes the point (the fit: 7.3 m)
 }
 
-TEST_CASE("seakeep run at level 3: rw2's mean at speed, the steady bow wave (U/g) ∂φ/∂x, is level 1's", "[cli][probe][heavy]") {
+TEST_CASE("seakeep run at level 3: rw2's and rvel2's means at speed, the steady bow wave, are level 1's", "[cli][probe][heavy]") {
   // fig06 at vanishing steepness (kA 0.001) on 16 × 4 panels a side, Δt 0.3 s, 30 s: the hull barely
   // moves, so the steady disturbance at the probe is level 1's at both levels. rw2 = −(1/g) ∂φ/∂t in
   // the earth frame (eq. 26) holds it as the −U ∂φ/∂x of a point fixed in the ship frame, taken at
@@ -111,20 +111,29 @@ TEST_CASE("seakeep run at level 3: rw2's mean at speed, the steady bow wave (U/g
   const std::vector<std::string> overrides = {"hull.panels_length=16", "hull.panels_girth=4", "time.dt=0.3",
                                               "time.duration=30", "wave.steepness=0.001", "output.transient=12",
                                               "'hull.near_pairs=\"centroid\"'"};
-  double mean[2] = {0.0, 0.0};
+  double mean[2] = {0.0, 0.0}, vertical[2] = {0.0, 0.0};
   for (int k = 0; k < 2; ++k) {
-    const auto c = seakeep::cli_test::read_columns(fig06_series("probe_mean", k == 0 ? 1 : 3, overrides), {"t", "rw2"});
+    const auto c =
+        seakeep::cli_test::read_columns(fig06_series("probe_mean", k == 0 ? 1 : 3, overrides), {"t", "rw2", "rvel2"});
     int n = 0;
     for (std::size_t i = 0; i < c[0].size(); ++i) {
       if (c[0][i] < 12.0) continue;
       mean[k] += c[1][i];
+      vertical[k] += c[2][i];
       ++n;
     }
     mean[k] /= n;
+    vertical[k] /= n;
   }
-  INFO("mean rw2 over 12-30 s: level 1 " << mean[0] << " m, level 3 " << mean[1] << " m");
+  INFO("mean rw2 over 12-30 s: level 1 " << mean[0] << " m, level 3 " << mean[1] << " m; mean rvel2 "
+                                         << vertical[0] << " and " << vertical[1] << " m/s");
   CHECK(mean[0] > 0.3);  // the steady bow wave, far above the wave's own 0.02 m
   // Measured +0.07 %; without the −U ∂φ/∂x term level 3's mean is 0.001 m, and with the difference
   // across the source sheet (the point on the hull) it was 26 % low on a 60 s run.
   CHECK(std::abs(mean[1] - mean[0]) <= 0.02 * mean[0]);
+  // rvel2 = V_D = ∂φ/∂z at the point (the paper's): the steady flow's upwelling at the bow, 0.67 m/s
+  // (0.11 U), from the level-1 solver's field history and from level 3's eq. (12) at the point
+  // (measured +0.66 %). The ship-frame rate of rw2 (seakeep's rvel2 before) has a mean of about 0.
+  CHECK(vertical[0] > 0.3);
+  CHECK(std::abs(vertical[1] - vertical[0]) <= 0.02 * vertical[0]);
 }

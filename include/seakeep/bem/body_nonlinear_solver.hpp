@@ -250,14 +250,6 @@ class BodyNonlinearSolver {
   BodyNonlinearTimings timings_;
 };
 
-/// The Rankine part of φ, −(1/4π) Σ_j σ_j ∬_j (1/r − 1/r') dS, of the sources σ on `mesh` (whole
-/// surface, earth or ship frame) at arbitrary points (eq. 12 with G0 only; continuous across the panels,
-/// so points on the surface are fine). mirror: when the points and the panels are both symmetric in
-/// y = 0 (geometry::mirror_map), one of each pair of points is evaluated and its image's sum taken
-/// from the same panel integrals (half the work, the same to rounding).
-Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eigen::VectorXd& sigma, const Points& points,
-                                     bool mirror = true);
-
 /// The most source points one target's fit of carry_to_points takes when it adds points for their
 /// spread (more only when more are asked for).
 inline constexpr std::size_t max_carry_neighbours = 32;

@@ -168,6 +168,11 @@ class ConvolutionHistory {
   /// Switches to the tabulated kernel (owned by the caller) before any coefficient is computed;
   /// ParameterError once a lag has been computed (the history must not mix kernels).
   void use_kernel_table(const green::TransientKernelTable* table);
+  /// Memory coefficients of φ at K field points (K × sources, ship frame, below z = 0) for lag L:
+  /// the row C_φ^L would have if the point were a collocation point (the same kernel, near-pair
+  /// rule and waterline line term), so that Σ_m w_m Δt C_f^{M−m} σ^m is the memory part of φ at
+  /// the points (TransientSolver::set_field_points). Not kept: the caller caches what it needs.
+  [[nodiscard]] Eigen::MatrixXd field_potential(const Points& points, int lag);
   /// Computes lags 1 … last_lag now rather than on first use (e.g. before a timed run); with the
   /// cache off it only computes last_lag.
   void prefill(int last_lag);
@@ -176,6 +181,8 @@ class ConvolutionHistory {
 
  private:
   void compute(int lag);
+  /// Whether the adaptive rule takes the near pair (source j, point p at the horizontal shift).
+  [[nodiscard]] bool needs_adaptive(Index j, const Vec3& p, double shift) const;
   /// Storage slot of a lag: the lag itself with the cache, else the single slot 0.
   [[nodiscard]] std::size_t slot(int lag) const noexcept { return options_.cache ? static_cast<std::size_t>(lag) : 0; }
   const Eigen::MatrixXd& widened(MemoryKind kind, int lag);
@@ -231,6 +238,10 @@ class MemoryConvolution {
 
   /// Number of source strengths pushed so far: the step M whose sums sums() gives.
   [[nodiscard]] int size() const noexcept { return pushed_; }
+  /// The weighted strengths w_m σ^m of step m < size() (sources × columns), double precision.
+  [[nodiscard]] Eigen::Ref<const Eigen::MatrixXd> weighted(int m) const {
+    return weighted_.middleCols(static_cast<Index>(m) * columns_, columns_);
+  }
   /// The memory sums at step M = size() (zero at M = 0); valid until the next push.
   const MemorySums& sums();
   /// Appends σ^M (sources × columns), M = size(), with its weight w_M (e.g. ½Δt at M = 0, then Δt).

@@ -134,6 +134,14 @@ RankineSystem assemble_rankine(const BemPanels& panels, const green::PanelGreenF
 /// BEM's symmetric evaluations use. Empty when the surface is not symmetric.
 std::vector<Index> surface_mirror_map(const Points& points, const Points* normals = nullptr);
 
+/// The Rankine part of φ, −(1/4π) Σ_j σ_j ∬_j (1/r − 1/r') dS, of the sources σ on `mesh` (whole
+/// surface, earth or ship frame) at arbitrary points (eq. 12 with G0 only; continuous across the panels,
+/// so points on the surface are fine). mirror: when the points and the panels are both symmetric in
+/// y = 0 (geometry::mirror_map), one of each pair of points is evaluated and its image's sum taken
+/// from the same panel integrals (half the work, the same to rounding).
+Eigen::VectorXd rankine_potential_at(const geometry::PanelMesh& mesh, const Eigen::VectorXd& sigma, const Points& points,
+                                     bool mirror = true);
+
 /// Field points × sources per block handed to a PanelGreenFunction by the assembler: every field
 /// point against this many source panels.
 inline constexpr Index green_block_sources = 16;

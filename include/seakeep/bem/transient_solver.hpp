@@ -29,6 +29,8 @@ struct StepPotential {
   /// The whole ∇φ on the body panels (fluid side), N × 3, from the level-3 solver only (empty from
   /// TransientSolver): for the −V·∇φ of eq. (20) at a panel that moves with the body.
   Points gradient;
+  /// φ at the field points of TransientSolver::set_field_points (K; empty without them) [m²/s].
+  Eigen::VectorXd field;
 };
 
 /// Level-1 transient solver for one fixed mesh; owns its Rankine factorisation and history. On
@@ -55,6 +57,14 @@ class TransientSolver {
   /// StepPotential::gradient_x, for the −U ∂φ/∂x pressure at stage times inside a step. Works at
   /// any speed (the Rankine part does not depend on U).
   [[nodiscard]] Eigen::VectorXd impulsive_gradient_x(const Eigen::VectorXd& normal_velocity) const;
+
+  /// Points fixed in the mesh's (ship) frame, K × 3 at or below z = 0, at which every step() also
+  /// gives φ (StepPotential::field) by eq. (12) at the point: the Rankine part of σ^M
+  /// (rankine_potential_at) and the memory sum with per-lag coefficients computed once
+  /// (ConvolutionHistory::field_potential; K × sources × steps doubles). At a collocation point this
+  /// is step()'s φ there. Replaces any earlier set; ParameterError for a point that is not finite or
+  /// lies above z = 0.
+  void set_field_points(const Points& points);
 
   /// Collocation data of the body panels (and of the lid, when there is one).
   [[nodiscard]] const BemPanels& panels() const noexcept { return panels_; }
@@ -85,6 +95,10 @@ class TransientSolver {
   /// per-step loop over sigma_ is used instead.
   MemoryConvolution memory_;
   std::vector<Eigen::VectorXd> sigma_;  ///< body and lid strengths of each step (plain sum only)
+  Points field_points_;                 ///< set_field_points() (K × 3; none by default)
+  std::vector<Eigen::MatrixXd> field_coefficients_;  ///< per lag (index L ≥ 1) K × sources, on first use
+  /// φ at the field points after a step with σ (body, then lid) at step M.
+  [[nodiscard]] Eigen::VectorXd field_potential(const Eigen::VectorXd& sigma, int M);
   int steps_ = 0;
 };
 

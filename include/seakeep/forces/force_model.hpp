@@ -99,10 +99,26 @@ struct PanelPotential {
   /// Levels 3–4: the whole ∇φ at the panels, N × 3 [m/s] (level 4: the mapped solution's gradient
   /// carried to the original panels by the map's chain rule); empty at levels 1–2.
   Points gradient;
-  /// Levels 3–4: φ at the model's field points (BodyNonlinearModelOptions::field_points), fixed in the
-  /// ship frame [m²/s]; empty when there are none and at levels 1–2.
+  /// φ at the model's field points (PotentialModelOptions::field_points,
+  /// BodyNonlinearModelOptions::field_points), fixed in the ship frame [m²/s]; empty when there are none.
   Eigen::VectorXd field_potential;
+  /// ∂φ/∂z at the same points [m/s] (earth-frame z, level 4 the mapped z′ = z − η_I, ∂/∂z′ = ∂/∂z):
+  /// the disturbance's vertical velocity, the paper's V_D at the relative-motion point (Singh & Sen
+  /// 2007 below eq. 26; METHOD.md §8), by vertical_stencil() and stencil_values(); empty when there
+  /// are no field points.
+  Eigen::VectorXd field_vertical_velocity;
 };
+
+/// The points where a model evaluates φ for K field points given in its solution frame at or below
+/// z = 0: the points themselves (rows 0 … K−1), each h above (at most at z = 0; rows K … 2K−1) and
+/// each h below (rows 2K … 3K−1), for stencil_values(). h > 0 [m].
+Points vertical_stencil(const Points& points, double h);
+
+/// From φ at vertical_stencil(points, h) (3K values): φ at the points and ∂φ/∂z by the difference
+/// between the point above and the point below over their distance (central; one-sided to first
+/// order within h of z = 0).
+void stencil_values(const Points& stencil, const Eigen::VectorXd& phi, Eigen::VectorXd& potential,
+                    Eigen::VectorXd& dphi_dz);
 
 /// A force model: one virtual call per time-step evaluation (never per panel).
 ///

@@ -64,6 +64,12 @@ struct PotentialModelOptions {
   /// Adaptive integration of near pairs (bem::HistoryOptions::near_adaptive, its default resolution
   /// and threshold; false, the default: near_quadrature for every near pair).
   bool near_adaptive = false;
+  /// Levels 1–2: points fixed in the ship frame (K × 3, at or below z = 0, in the water) where φ and
+  /// ∂φ/∂z are evaluated at every accepted step by eq. (12) at the point (bem::TransientSolver::
+  /// set_field_points on each point's vertical stencil, forces::vertical_stencil with steps of
+  /// 1e-4 L), into PanelPotential::field_potential and field_vertical_velocity. The history keeps
+  /// 3K × panels coefficients a step. Levels 3–4 take BodyNonlinearModelOptions::field_points instead.
+  Points field_points;
 };
 
 /// Levels 1 and 2 through one class: φ = φ∞ + φ_mem on the mean wetted hull (bem::TransientSolver),
@@ -158,6 +164,7 @@ class PotentialForceModel final : public ForceModel {
   Eigen::VectorXd dphi_dt_known_;  ///< ∂φ/∂t at the last accept without the radiation impulsive part
   Eigen::MatrixXd phi_inf_;        ///< N × 6 φ∞ of the modes about G
   std::unique_ptr<green::TransientKernelTable> table_;  ///< when it pays off
+  Points field_stencil_;  ///< vertical_stencil() of options.field_points (empty without them)
 };
 
 /// Builds the model of a level: 1–2 PotentialForceModel, 3 BodyNonlinearForceModel (default

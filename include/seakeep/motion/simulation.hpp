@@ -109,10 +109,12 @@ struct SimulationSetup {
   bool convective_term = true;
   /// Levels 3–4: the quadratic pressure of eq. (15) (forces::BodyNonlinearModelOptions::quadratic_pressure).
   bool quadratic_pressure = false;
-  /// Levels 3–4: points fixed in the ship frame where φ is evaluated every accepted step
-  /// (forces::BodyNonlinearModelOptions::field_points; TimeSample::panel_potential->field_potential).
+  /// Points fixed in the ship frame where φ and ∂φ/∂z are evaluated every accepted step
+  /// (forces::PotentialModelOptions::field_points at levels 1–2, forces::BodyNonlinearModelOptions::
+  /// field_points at levels 3–4; TimeSample::panel_potential->field_potential, field_vertical_velocity).
   Points field_points;
-  Points field_normals;  ///< per field point its hull side's normal (forces::BodyNonlinearModelOptions::field_normals)
+  /// Levels 3–4: per field point its hull side's normal (forces::BodyNonlinearModelOptions::field_normals).
+  Points field_normals;
   /// Watchdog bounds: the run stops with a seakeep::DivergenceError (time, step, DOF, cause) when a
   /// translation of G exceeds `watchdog_translation` [m] (default: the hull length) or an angle
   /// exceeds `watchdog_angle` [rad] (default 1 rad ≈ 57°), or when the state or the forces stop
