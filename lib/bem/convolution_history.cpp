@@ -56,6 +56,17 @@ std::vector<Eigen::Vector4d> panel_rule(const Vec3* c, int corners, int q) {
   return out;
 }
 
+/// Calls add(point, weight·area) over the source panel of a near pair: the adaptive rule's cells
+/// (by_adaptive) or the panel's fixed Gauss points; returns the kernel evaluations that takes.
+template <class Add>
+std::size_t near_pair_points(bool by_adaptive, const std::array<Vec3, 4>& corners,
+                             const std::vector<Eigen::Vector4d>& points, const Vec3& p, double shift, double resolution,
+                             Add& add) {
+  if (by_adaptive) return detail::adaptive_panel_rule(corners, p, shift, resolution, add);
+  for (const Eigen::Vector4d& s : points) add(s.head<3>(), s[3]);
+  return points.size();
+}
+
 }  // namespace
 
 ConvolutionHistory::ConvolutionHistory(const BemPanels& panels, const HistoryOptions& options)
@@ -291,13 +302,8 @@ void ConvolutionHistory::compute(int lag) {
           sum_p += w * k.Gf_t;
           if (moving && i < n && r > 0.0) sum_x += w * k.dGft_dR * dx / r;
         };
-        if (by_adaptive) {
-          extra += detail::adaptive_panel_rule(source_corners_[static_cast<std::size_t>(j)], p, shift,
-                                       options_.near_resolution, add);
-        } else {
-          for (const Eigen::Vector4d& s : source_points_[static_cast<std::size_t>(j)]) add(s.head<3>(), s[3]);
-          extra += source_points_[static_cast<std::size_t>(j)].size();
-        }
+        extra += near_pair_points(by_adaptive, source_corners_[static_cast<std::size_t>(j)],
+                                  source_points_[static_cast<std::size_t>(j)], p, shift, options_.near_resolution, add);
         if (i < n) cn(i, j) = -inv_4pi * sum_n;
         if (moving && i < n) (*cx)(i, j) = -inv_4pi * sum_x;
         cp(i, j) = -inv_4pi * sum_p;
@@ -380,13 +386,8 @@ Eigen::MatrixXd ConvolutionHistory::field_potential(const Points& points, int la
         const auto add = [&](const Vec3& s, double w) {
           sum += w * kernel(std::hypot(p.x() - s.x() + shift, p.y() - s.y()), p.z() + s.z()).Gf_t;
         };
-        if (by_adaptive) {
-          extra += detail::adaptive_panel_rule(source_corners_[static_cast<std::size_t>(j)], p, shift,
-                                               options_.near_resolution, add);
-        } else {
-          for (const Eigen::Vector4d& s : source_points_[static_cast<std::size_t>(j)]) add(s.head<3>(), s[3]);
-          extra += source_points_[static_cast<std::size_t>(j)].size();
-        }
+        extra += near_pair_points(by_adaptive, source_corners_[static_cast<std::size_t>(j)],
+                                  source_points_[static_cast<std::size_t>(j)], p, shift, options_.near_resolution, add);
         out(i, j) = -inv_4pi * sum;
       } else {
         out(i, j) = weight * kernel(std::hypot(dx0, dy0), z0).Gf_t;
