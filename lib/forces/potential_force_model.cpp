@@ -57,15 +57,9 @@ PotentialForceModel::PotentialForceModel(const PotentialModelOptions& options)
   history.near_adaptive = options.near_adaptive;
   solver_ = std::make_unique<bem::TransientSolver>(wetted_, history);
   const bem::BemPanels& panels = solver_->panels();
-  for (Index i = 0; i < options.field_points.rows(); ++i) {
-    if (!options.field_points.row(i).allFinite() || options.field_points(i, 2) > 0.0) {
-      throw ParameterError(fmt::format("level {}: field point {} at ({}, {}, {}) m must be finite and in the water, at "
-                                       "or below the mean free surface z = 0",
-                                       static_cast<int>(level_), i, options.field_points(i, 0),
-                                       options.field_points(i, 1), options.field_points(i, 2)));
-    }
-  }
   if (options.field_points.rows() > 0) {
+    // The stencil's first rows are the points themselves, so the solver's check of the points (finite,
+    // at or below z = 0) names a bad one by its own index.
     field_stencil_ = vertical_stencil(options.field_points, 1e-4 * std::max(1.0, options.hull->particulars().length));
     solver_->set_field_points(field_stencil_);
   }
