@@ -3,6 +3,7 @@
 // samples, against the analytic rate; and `seakeep run` at level 3 with the bow out of the water.
 #include <algorithm>
 #include <cmath>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -60,14 +61,25 @@ Relative relative_columns(const std::string& csv) {
   return {std::move(c[0]), std::move(c[1]), std::move(c[2]), std::move(c[3])};
 }
 
-/// timeseries.csv of fig06 at `level` with the overrides (a scratch folder per group and level).
-std::string fig06_series(const std::string& group, int level, std::vector<std::string> overrides) {
+/// timeseries.csv of fig06 at `level` with the overrides (a scratch folder per group and level), and
+/// its summary.json into `summary` when given.
+std::string fig06_series(const std::string& group, int level, std::vector<std::string> overrides,
+                         std::string* summary = nullptr) {
   const auto dir = seakeep::cli_test::scratch(group, "level" + std::to_string(level));
   overrides.push_back("level=" + std::to_string(level));
   const int status = seakeep::cli_test::run_cli("fig06_wigley_fn020_wl12_ka008.toml", overrides, dir);
   INFO(seakeep::cli_test::slurp(dir / "stderr.txt"));
   REQUIRE(status == 0);
+  if (summary != nullptr) *summary = seakeep::cli_test::read_text(dir / "run" / "summary.json");
   return seakeep::cli_test::read_text(dir / "run" / "timeseries.csv");
+}
+
+/// summary.json's "disturbance_point": [x, y, z].
+std::vector<double> disturbance_point(const std::string& summary) {
+  std::smatch m;
+  const std::regex key("\"disturbance_point\": \\[([^,]+), ([^,]+), ([^\\]]+)\\]");
+  REQUIRE(std::regex_search(summary, m, key));
+  return {std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
 }
 
 }  // namespace
@@ -112,9 +124,12 @@ TEST_CASE("seakeep run at level 3: rw2's and rvel2's means at speed, the steady 
                                               "time.duration=30", "wave.steepness=0.001", "output.transient=12",
                                               "'hull.near_pairs=\"centroid\"'"};
   double mean[2] = {0.0, 0.0}, vertical[2] = {0.0, 0.0};
+  std::vector<double> point[2];
   for (int k = 0; k < 2; ++k) {
-    const auto c =
-        seakeep::cli_test::read_columns(fig06_series("probe_mean", k == 0 ? 1 : 3, overrides), {"t", "rw2", "rvel2"});
+    std::string summary;
+    const auto c = seakeep::cli_test::read_columns(fig06_series("probe_mean", k == 0 ? 1 : 3, overrides, &summary),
+                                                   {"t", "rw2", "rvel2"});
+    point[k] = disturbance_point(summary);
     int n = 0;
     for (std::size_t i = 0; i < c[0].size(); ++i) {
       if (c[0][i] < 12.0) continue;
@@ -136,4 +151,13 @@ TEST_CASE("seakeep run at level 3: rw2's and rvel2's means at speed, the steady 
   // (measured +0.66 %). The ship-frame rate of rw2 (seakeep's rvel2 before) has a mean of about 0.
   CHECK(vertical[0] > 0.3);
   CHECK(std::abs(vertical[1] - vertical[0]) <= 0.02 * vertical[0]);
+  // summary.json says where: the same point at both levels, beside the bow's top panel of 16 × 4 (a
+  // station of L/16 = 6.25 m aft of the FP, the top girth row; measured (46.86, ±0.65, −0.79) m).
+  INFO("disturbance point " << point[0][0] << ", " << point[0][1] << ", " << point[0][2] << " m");
+  CHECK(point[0] == point[1]);
+  CHECK(point[0][0] > 50.0 - 6.25);
+  CHECK(point[0][0] < 50.0);
+  CHECK(point[0][2] < 0.0);
+  CHECK(point[0][2] > -6.25 / 4.0);
+  CHECK(std::abs(point[0][1]) < 1.0);
 }
