@@ -152,7 +152,8 @@ TEST_CASE("seakeep run at level 3: rw2's and rvel2's means at speed, the steady 
   CHECK(vertical[0] > 0.3);
   CHECK(std::abs(vertical[1] - vertical[0]) <= 0.02 * vertical[0]);
   // summary.json says where: the same point at both levels, beside the bow's top panel of 16 × 4 (a
-  // station of L/16 = 6.25 m aft of the FP, the top girth row; measured (46.86, ±0.65, −0.79) m).
+  // station of L/16 = 6.25 m aft of the FP, the top girth row; measured (46.86, 0.67, −0.79) m; on 8 × 3 it
+  // is at x = 43.6 m).
   INFO("disturbance point " << point[0][0] << ", " << point[0][1] << ", " << point[0][2] << " m");
   CHECK(point[0] == point[1]);
   CHECK(point[0][0] > 50.0 - 6.25);
