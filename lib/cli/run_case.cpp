@@ -402,7 +402,6 @@ int run_case(const RunArgs& args, std::ostream& log) {
   const Vec3 probe = c.probe ? *c.probe : Vec3(0.5 * p.length, 0.0, -p.draft);  // FP, keel
   const double probe_height = probe.z();
   const double probe_dx = 1e-4 * p.length;  // levels 3–4: the x step of rw2's ∂φ/∂x (below)
-  Vec3 disturbance_point = Vec3::Zero();     // where rw2 and rvel2 are taken (summary.json)
   {
     // The disturbance at one point fixed in the ship frame, the centroid of the mean wetted panel
     // nearest to the probe's waterline point (where levels 1–2 take rw2 from the panel), by eq. (12)
@@ -425,7 +424,6 @@ int run_case(const RunArgs& args, std::ostream& log) {
     // mean of both sides of the source sheet (they differ by σ n_x / 2 where the normal has an x part).
     const Vec3 n = mean.normals.row(best).transpose();
     const Vec3 centre = centroids.row(best).transpose() + 2.0 * probe_dx * n;
-    disturbance_point = centre;
     setup.field_points.resize(c.level >= 3 ? 3 : 1, 3);  // levels 1–2 take rw2 from the panel
     setup.field_points.row(0) = centre.transpose();
     if (c.level >= 3) {
@@ -753,8 +751,8 @@ int run_case(const RunArgs& args, std::ostream& log) {
              probe.z(), wall_time);
   // The field point of rw2 and rvel2: it depends on the mesh (docs/validation.md, "rw2 and rvel2 against
   // the panel count"), so a run says where its disturbance terms were taken.
-  fmt::print(summary, "  \"disturbance_point\": [{:.10g}, {:.10g}, {:.10g}],\n", disturbance_point.x(),
-             disturbance_point.y(), disturbance_point.z());
+  fmt::print(summary, "  \"disturbance_point\": [{:.10g}, {:.10g}, {:.10g}],\n", setup.field_points(0, 0),
+             setup.field_points(0, 1), setup.field_points(0, 2));
   // The process's peak resident memory so far (getrusage: kilobytes on Linux), the number to set a
   // --memory-limit against.
   struct rusage usage {};
